@@ -117,6 +117,105 @@ typedef struct whirl_magnet_bearing {
   whirl_srcpos pos;
 } whirl_magnet_bearing;
 
+/* Plain journal bearing (oil film) between a journal node and its housing or
+ * sleeve node (or ground); the forces come from src/physics/film_*.c
+ * (include/whirl/fluid_film.h, docs/fluid-film.md).  Element DOFs: x, y of
+ * both sides; the journal spins with the rotor speed. */
+enum {
+  WHIRL_JOURNAL_SHORT = 0,           /* Ocvirk short bearing, closed form */
+  WHIRL_JOURNAL_LONG = 1,            /* Sommerfeld long bearing (Gümbel π-film), closed form */
+  WHIRL_JOURNAL_FINITE = 2,          /* Reynolds equation by finite differences */
+  WHIRL_JOURNAL_SEED002_PRINTED = 3  /* the long-bearing Cartesian forces exactly as printed in seed
+                                        002's eqs. 15-16 and 19 (known to be inconsistent; a labelled
+                                        variant for reproducing the paper, never the default) */
+};
+enum { WHIRL_CAV_PI_FILM = 0, WHIRL_CAV_POSITIVE_PRESSURE = 1, WHIRL_CAV_REYNOLDS = 2 };
+typedef struct whirl_journal_bearing {
+  size_t node;        /* journal node index */
+  long to;            /* housing / sleeve node index, or WHIRL_GROUND */
+  int model;          /* WHIRL_JOURNAL_* (file key `model`: short | long | finite | seed002_printed) */
+  double D;           /* journal diameter [m] (file key `diameter`) */
+  double L;           /* bearing length [m] (`length`) */
+  double c;           /* radial clearance [m] (`clearance`) */
+  double mu;          /* dynamic viscosity [Pa s] (`viscosity`) */
+  int cavitation;     /* WHIRL_CAV_* (`cavitation`: pi_film | positive_pressure | reynolds), default pi_film */
+  double eps_max;     /* event threshold on the eccentricity ratio, 0 < eps_max < 1; 0 = 0.95 */
+  int n_theta;        /* finite model: circumferential intervals (even >= 8), 0 = from tol */
+  int n_axial;        /* finite model: axial intervals over L/2 (even >= 2), 0 = from tol */
+  double tol;         /* finite model: relative force accuracy of the grid, 0 = 1e-3 */
+  int feed_at_max_film; /* finite model: 1 = p = 0 on the line of maximum film (Raimondi & Boyd 360°) */
+  whirl_srcpos pos;
+} whirl_journal_bearing;
+
+/* Rigid link (LUPOS "rigid body"): every slave node moves with the master
+ * node as one rigid body, u_s = u_m + θ_m × (0, 0, z_s - z_m), θ_s = θ_m.
+ * A rigid rotor is its mass (a `masses` entry at the master, usually the
+ * centre of gravity) plus links to its journal nodes.  Slave DOFs are not
+ * solver unknowns; elements at slave nodes act on the master. */
+typedef struct whirl_rigid_link {
+  size_t master;    /* master node index */
+  size_t n_slaves;  /* >= 1 */
+  size_t *slaves;   /* slave node indexes (owned by the model) */
+  whirl_srcpos pos;
+} whirl_rigid_link;
+
+/* Active magnetic bearing as a PD controller about a set point, with an
+ * optional Bouc-Wen hysteretic part (the magnetic material's memory, seed
+ * 000 eq. 28).  Per lateral axis (u = x or y relative to `to`/ground):
+ *     f_u = -kd u' - eta kp (u - u0) - (1 - eta) z_u
+ *     z_u' = kz u' - beta |u'| |z_u|^(n-1) z_u - sigma u' |z_u|^n
+ * eta = 1 (default) is the pure PD bearing with no states; eta < 1 adds the
+ * two states z_x, z_y [N].  Units: kp, kz [N/m], kd [N s/m], beta, sigma
+ * [1/(m N^(n-1))], n >= 1 [-]. */
+typedef struct whirl_magnetic_control {
+  size_t node;   /* rotor node index */
+  long to;       /* stator node index, or WHIRL_GROUND */
+  double kp;     /* stiffness-like (proportional) gain [N/m] */
+  double kd;     /* damping-like (derivative) gain [N s/m] */
+  double x0, y0; /* set point: the equilibrium the controller holds [m] */
+  double eta;    /* weight of the elastic part, 0 <= eta <= 1; default 1 (no hysteresis) */
+  double kz;     /* Bouc-Wen initial slope [N/m] */
+  double beta;   /* Bouc-Wen shape parameter */
+  double sigma;  /* Bouc-Wen shape parameter */
+  double n;      /* Bouc-Wen exponent, >= 1 (default 1) */
+  whirl_srcpos pos;
+} whirl_magnetic_control;
+
+/* Harmonic load at a node, in global axes: f(t) = amp sin(freq t + phase)
+ * (added to the static loads in the transient; the unbalance response
+ * ignores it). */
+typedef struct whirl_harmonic_load {
+  size_t node;   /* node index */
+  double f[3];   /* force amplitudes fx, fy, fz [N] */
+  double mom[3]; /* moment amplitudes mx, my, mz [N m] */
+  double freq;   /* angular frequency [rad/s], > 0 */
+  double phase;  /* [rad] */
+  whirl_srcpos pos;
+} whirl_harmonic_load;
+
+/* Prescribed motion of the ground (foundation, floor), top-level
+ * `base_motion`: u_d(t) = amp[d] sin(freq t + phase[d]) per direction d of
+ * (x, y, z, θx, θy, θz).  It drives every linear bearing and one-node
+ * nonlinear element to ground (include/whirl/transient.h). */
+typedef struct whirl_base_motion {
+  int present;      /* 0 when the file has no base_motion */
+  double amp[6];    /* amplitudes [m, rad] (file keys x, y, z, tx, ty, tz) */
+  double phase[6];  /* phases [rad] (phase_x, ..., phase_tz) */
+  double freq;      /* angular frequency [rad/s], > 0 */
+  whirl_srcpos pos;
+} whirl_base_motion;
+
+/* Operating conditions, top-level `operating`: the default spin speed of
+ * analyses that need one (transient, static at speed) and the operating
+ * speed range of the API 684 separation-margin checks. */
+typedef struct whirl_operating {
+  int present;        /* 0 when the file has no operating section */
+  double speed;       /* nominal spin speed [rad/s] (0 = not given) */
+  double speed_min;   /* operating range [rad/s]; both 0 = not given */
+  double speed_max;
+  whirl_srcpos pos;
+} whirl_operating;
+
 typedef struct whirl_model {
   char *source;         /* file name for messages ("<memory>" when built in code) */
   int version;          /* `whirl:` format version */
@@ -140,6 +239,16 @@ typedef struct whirl_model {
   whirl_load *loads;
   size_t n_magnet_bearings;
   whirl_magnet_bearing *magnet_bearings;
+  size_t n_journal_bearings;
+  whirl_journal_bearing *journal_bearings;
+  size_t n_rigid_links;
+  whirl_rigid_link *rigid_links;      /* each owns its slaves[] */
+  size_t n_magnetic_controls;
+  whirl_magnetic_control *magnetic_controls;
+  size_t n_harmonic_loads;
+  whirl_harmonic_load *harmonic_loads;
+  whirl_base_motion base_motion;
+  whirl_operating operating;
 } whirl_model;
 
 /* Read and validate a model file.  On failure *out is NULL and err carries
@@ -163,6 +272,24 @@ whirl_status whirl_model_add_bearing(whirl_model *m, const whirl_bearing *b, siz
 whirl_status whirl_model_add_unbalance(whirl_model *m, const whirl_unbalance *u, size_t *index);
 whirl_status whirl_model_add_load(whirl_model *m, const whirl_load *load, size_t *index);
 whirl_status whirl_model_add_magnet_bearing(whirl_model *m, const whirl_magnet_bearing *mb, size_t *index);
+whirl_status whirl_model_add_journal_bearing(whirl_model *m, const whirl_journal_bearing *jb, size_t *index);
+/* Copies link->slaves[] (the caller keeps its array). */
+whirl_status whirl_model_add_rigid_link(whirl_model *m, const whirl_rigid_link *link, size_t *index);
+whirl_status whirl_model_add_magnetic_control(whirl_model *m, const whirl_magnetic_control *mc, size_t *index);
+whirl_status whirl_model_add_harmonic_load(whirl_model *m, const whirl_harmonic_load *h, size_t *index);
+
+/* Parameter access by the path of its key in the model file, for sweeps and
+ * command-line overrides: "journal_bearings[0].viscosity",
+ * "harmonic_loads[1].fy", "base_motion.y", "masses[2].m",
+ * "operating.speed", "gravity[1]".  Values are SI (the file's numbers
+ * after unit conversion).  Only numeric keys; the entry must exist.
+ * WHIRL_EINVAL with a message naming the path (and a suggestion) otherwise.
+ * Call whirl_model_validate after setting. */
+whirl_status whirl_model_set_number(whirl_model *m, const char *path, double value, whirl_error *err);
+whirl_status whirl_model_get_number(const whirl_model *m, const char *path, double *value, whirl_error *err);
+
+/* Deep copy (for a sweep's per-thread models); NULL when out of memory. */
+whirl_model *whirl_model_copy(const whirl_model *m);
 
 /* Semantic checks shared by the parser and programmatic models: finite and
  * in-range numbers, valid indexes, unique node ids, nonzero element lengths,

@@ -53,7 +53,81 @@ WHIRL_MODEL_ADDER(whirl_model_add_bearing, whirl_bearing, bearings, n_bearings)
 WHIRL_MODEL_ADDER(whirl_model_add_unbalance, whirl_unbalance, unbalances, n_unbalances)
 WHIRL_MODEL_ADDER(whirl_model_add_load, whirl_load, loads, n_loads)
 WHIRL_MODEL_ADDER(whirl_model_add_magnet_bearing, whirl_magnet_bearing, magnet_bearings, n_magnet_bearings)
+WHIRL_MODEL_ADDER(whirl_model_add_journal_bearing, whirl_journal_bearing, journal_bearings, n_journal_bearings)
+WHIRL_MODEL_ADDER(whirl_model_add_magnetic_control, whirl_magnetic_control, magnetic_controls,
+                  n_magnetic_controls)
+WHIRL_MODEL_ADDER(whirl_model_add_harmonic_load, whirl_harmonic_load, harmonic_loads, n_harmonic_loads)
 #undef WHIRL_MODEL_ADDER
+
+whirl_status whirl_model_add_rigid_link(whirl_model *m, const whirl_rigid_link *link, size_t *index) {
+  if (!m || !link || (link->n_slaves && !link->slaves)) return WHIRL_EINVAL;
+  whirl_rigid_link copy = *link;
+  copy.slaves = malloc((link->n_slaves ? link->n_slaves : 1) * sizeof *copy.slaves);
+  if (!copy.slaves) return WHIRL_ENOMEM;
+  if (link->n_slaves) memcpy(copy.slaves, link->slaves, link->n_slaves * sizeof *copy.slaves);
+  whirl_status s = push((void **)&m->rigid_links, &m->n_rigid_links, &copy, sizeof copy, index);
+  if (s) free(copy.slaves);
+  return s;
+}
+
+/* A copy of n items of `size` bytes (NULL for none). */
+static int dup_array(void **dst, const void *src, size_t n, size_t size) {
+  *dst = NULL;
+  if (!n) return 0;
+  /* keep the capacity rule of push(): at least 4, else the next power of two */
+  size_t cap = 4;
+  while (cap < n) cap *= 2;
+  *dst = malloc(cap * size);
+  if (!*dst) return -1;
+  memcpy(*dst, src, n * size);
+  return 0;
+}
+
+whirl_model *whirl_model_copy(const whirl_model *m) {
+  if (!m) return NULL;
+  whirl_model *c = calloc(1, sizeof *c);
+  if (!c) return NULL;
+  *c = *m;
+  c->source = NULL;
+  c->title = NULL;
+  c->materials = NULL;
+  c->nodes = NULL;
+  c->rods = NULL;
+  c->masses = NULL;
+  c->bearings = NULL;
+  c->unbalances = NULL;
+  c->loads = NULL;
+  c->magnet_bearings = NULL;
+  c->journal_bearings = NULL;
+  c->rigid_links = NULL;
+  c->magnetic_controls = NULL;
+  c->harmonic_loads = NULL;
+  c->n_rigid_links = 0;
+  int bad = !(c->source = strdup(m->source ? m->source : "<memory>"));
+  if (m->title && !(c->title = strdup(m->title))) bad = 1;
+  bad |= dup_array((void **)&c->materials, m->materials, m->n_materials, sizeof *m->materials);
+  bad |= dup_array((void **)&c->nodes, m->nodes, m->n_nodes, sizeof *m->nodes);
+  bad |= dup_array((void **)&c->rods, m->rods, m->n_rods, sizeof *m->rods);
+  bad |= dup_array((void **)&c->masses, m->masses, m->n_masses, sizeof *m->masses);
+  bad |= dup_array((void **)&c->bearings, m->bearings, m->n_bearings, sizeof *m->bearings);
+  bad |= dup_array((void **)&c->unbalances, m->unbalances, m->n_unbalances, sizeof *m->unbalances);
+  bad |= dup_array((void **)&c->loads, m->loads, m->n_loads, sizeof *m->loads);
+  bad |= dup_array((void **)&c->magnet_bearings, m->magnet_bearings, m->n_magnet_bearings,
+                   sizeof *m->magnet_bearings);
+  bad |= dup_array((void **)&c->journal_bearings, m->journal_bearings, m->n_journal_bearings,
+                   sizeof *m->journal_bearings);
+  bad |= dup_array((void **)&c->magnetic_controls, m->magnetic_controls, m->n_magnetic_controls,
+                   sizeof *m->magnetic_controls);
+  bad |= dup_array((void **)&c->harmonic_loads, m->harmonic_loads, m->n_harmonic_loads,
+                   sizeof *m->harmonic_loads);
+  for (size_t i = 0; !bad && i < m->n_rigid_links; i++)
+    bad |= whirl_model_add_rigid_link(c, &m->rigid_links[i], NULL) != WHIRL_OK;
+  if (bad) {
+    whirl_model_free(c);
+    return NULL;
+  }
+  return c;
+}
 
 long whirl_model_find_node(const whirl_model *m, long id) {
   if (!m) return -1;
@@ -74,5 +148,10 @@ void whirl_model_free(whirl_model *m) {
   free(m->unbalances);
   free(m->loads);
   free(m->magnet_bearings);
+  free(m->journal_bearings);
+  for (size_t i = 0; i < m->n_rigid_links; i++) free(m->rigid_links[i].slaves);
+  free(m->rigid_links);
+  free(m->magnetic_controls);
+  free(m->harmonic_loads);
   free(m);
 }
