@@ -40,6 +40,13 @@ whirl_status whirl_static_solve(const whirl_system *sys, const double *f, whirl_
 #define WHIRL_STATIC_NEWTON_MAX 60
 whirl_status whirl_static_solve_nonlinear(const whirl_system *sys, const double *f, whirl_static_result **out,
                                           int *iterations, whirl_error *err);
+/* The same with the elements evaluated at spin speed `speed` [rad/s]
+ * (whirl_static_solve_nonlinear is speed 0): an oil film carries load only
+ * when the journal spins, so a journal-bearing rotor's operating point needs
+ * its speed.  The tangent includes the speed-dependent stiffness (unsymmetric
+ * for a film). */
+whirl_status whirl_static_solve_nonlinear_at(const whirl_system *sys, const double *f, double speed,
+                                             whirl_static_result **out, int *iterations, whirl_error *err);
 
 void whirl_static_result_free(whirl_static_result *r);
 

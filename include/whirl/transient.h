@@ -215,6 +215,33 @@ typedef struct whirl_transient_opts {
  * caller's. */
 whirl_transient_opts whirl_transient_opts_default(void);
 
+/* ---- the model's loads (src/solve/transient_model.c) ---------------------------- */
+
+/* What whirl_transient_opts_from_model allocates for the options it fills
+ * (the base-motion record, the harmonic loads' live-DOF table); opaque. */
+typedef struct whirl_transient_model_loads whirl_transient_model_loads;
+
+/* Fill the load and spin fields of *opts from the model `model` that `sys`
+ * was assembled from (FE node index = model node index):
+ *   - opts->unbalances, n_unbalances = the model's unbalances;
+ *   - opts->base = model->base_motion with the model's bearings, when present
+ *     (base_motion.present), else NULL;
+ *   - opts->force = the model's harmonic loads, f = amp sin(freq t + phase)
+ *     on the node's live DOFs, plus whatever opts->force was on entry (it is
+ *     kept and called first, with its own ctx);
+ *   - opts->speed0 = model->operating.speed when the model gives one (> 0),
+ *     else unchanged.
+ * Every other field is left as it is, so call it on
+ * whirl_transient_opts_default() (or the caller's options) and override
+ * afterwards (command-line options).  *loads owns what the options point to;
+ * `model` must outlive the options too (they point into its tables).
+ * WHIRL_EINVAL (with the entry's source position) for a harmonic load on an
+ * eliminated DOF or a non-finite / non-positive frequency; WHIRL_ENOMEM. */
+whirl_status whirl_transient_opts_from_model(const whirl_model *model, const whirl_system *sys,
+                                             whirl_transient_opts *opts, whirl_transient_model_loads **loads,
+                                             whirl_error *err);
+void whirl_transient_model_loads_free(whirl_transient_model_loads *loads);
+
 /* ---- initial offsets ------------------------------------------------------------- */
 
 /* One initial offset: (node, dof) moves by value. */
