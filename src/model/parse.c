@@ -660,7 +660,10 @@ typedef enum fkind {
   F_NODE,    /* size_t: index of the node with this id */
   F_NODE_TO, /* long: the same, WHIRL_GROUND when the key is absent */
   F_NODES2,  /* size_t[2]: [a, b], both node ids */
-  F_MATERIAL /* size_t: index of the material with this name */
+  F_MATERIAL, /* size_t: index of the material with this name */
+  F_SPEED,   /* double [rad/s]: a number in rad/s, or a string with a unit ("3000rpm") */
+  F_BOOL,    /* int 0 or 1: true / false, or the integers 0 / 1 */
+  F_NODE_LIST /* rigid link slaves: a non-empty list of node ids (reader's buffer) */
 } fkind;
 
 typedef struct field {
@@ -775,6 +778,7 @@ typedef struct section {
   size_t n_fields;
   size_t pos_offset;       /* of the entry's whirl_srcpos in the record */
   finish_fn finish;        /* rules across fields, may be NULL */
+  bool single;             /* a top-level mapping (base_motion), not a list of entries */
 } section;
 
 static whirl_status finish_material(reader *r, const ynode *map, record *rec, whirl_srcpos *slots);
@@ -784,17 +788,17 @@ static whirl_status finish_magnet(reader *r, const ynode *map, record *rec, whir
 #define NFIELDS(a) (sizeof(a) / sizeof((a)[0]))
 static const section sections[] = {
     {WHIRL_SEC_MATERIAL, "materials", "material", material_fields, NFIELDS(material_fields),
-     offsetof(material_rec, mat.pos), finish_material},
-    {WHIRL_SEC_NODE, "nodes", "node", node_fields, NFIELDS(node_fields), offsetof(whirl_node, pos), NULL},
-    {WHIRL_SEC_ROD, "rods", "rod", rod_fields, NFIELDS(rod_fields), offsetof(whirl_rod, pos), finish_rod},
-    {WHIRL_SEC_MASS, "masses", "mass", mass_fields, NFIELDS(mass_fields), offsetof(whirl_mass, pos), NULL},
+     offsetof(material_rec, mat.pos), finish_material, false},
+    {WHIRL_SEC_NODE, "nodes", "node", node_fields, NFIELDS(node_fields), offsetof(whirl_node, pos), NULL, false},
+    {WHIRL_SEC_ROD, "rods", "rod", rod_fields, NFIELDS(rod_fields), offsetof(whirl_rod, pos), finish_rod, false},
+    {WHIRL_SEC_MASS, "masses", "mass", mass_fields, NFIELDS(mass_fields), offsetof(whirl_mass, pos), NULL, false},
     {WHIRL_SEC_BEARING, "bearings", "bearing", bearing_fields, NFIELDS(bearing_fields),
-     offsetof(whirl_bearing, pos), NULL},
+     offsetof(whirl_bearing, pos), NULL, false},
     {WHIRL_SEC_UNBALANCE, "unbalance", "unbalance", unbalance_fields, NFIELDS(unbalance_fields),
-     offsetof(whirl_unbalance, pos), NULL},
-    {WHIRL_SEC_LOAD, "loads", "load", load_fields, NFIELDS(load_fields), offsetof(whirl_load, pos), NULL},
+     offsetof(whirl_unbalance, pos), NULL, false},
+    {WHIRL_SEC_LOAD, "loads", "load", load_fields, NFIELDS(load_fields), offsetof(whirl_load, pos), NULL, false},
     {WHIRL_SEC_MAGNET, "magnet_bearings", "magnet bearing", magnet_fields, NFIELDS(magnet_fields),
-     offsetof(struct magnet_rec, mb.pos), finish_magnet},
+     offsetof(struct magnet_rec, mb.pos), finish_magnet, false},
 };
 #define N_SECTIONS NFIELDS(sections)
 #define MAX_FIELDS 32 /* keys per mapping (size of read_entry's keys[], vals[]) */
@@ -975,6 +979,9 @@ static whirl_status read_field(reader *r, const field *f, const char *what, cons
     memcpy(dst, k, sizeof k);
     return WHIRL_OK;
   }
+  case F_SPEED:
+  case F_BOOL:
+  case F_NODE_LIST: return FAIL(r, WHIRL_EINTERNAL, v, "%s: field kind not implemented", place_str(pb, sizeof pb, at));
   }
   if (st == WHIRL_OK) slots[f->slot] = here;
   return st;
@@ -1280,4 +1287,246 @@ whirl_status whirl_model_load(const char *path, whirl_model **out, whirl_error *
   if (st == WHIRL_OK) st = whirl_model_parse(buf, len, path, out, err);
   free(buf);
   return st;
+}
+
+/* ====================================================================== */
+/* Parameter access by file path (whirl_model_set_number / _get_number)   */
+/* ====================================================================== */
+
+/* A path names a value by the keys of the file, so the same tables that read
+ * the file resolve it: "<section>[<entry>].<key>" for a list section,
+ * "<section>.<key>" for a mapping section, "gravity[<k>]" at the top level,
+ * and "<key>[<k>]" for one end of a two-ended field (a tapered rod's
+ * "rods[0].od[1]").  Entry and list indexes are 0-based.  Values are SI. */
+
+#define PATH_WORD 64 /* longest section or key name in a path */
+
+typedef struct ppath {
+  char sec[PATH_WORD];
+  long idx; /* -1: none given */
+  char key[PATH_WORD];
+  long sub; /* -1: none given */
+} ppath;
+
+static whirl_status param_fail(whirl_error *err, const char *path, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+static whirl_status param_fail(whirl_error *err, const char *path, const char *fmt, ...) {
+  char msg[WHIRL_ERROR_MSG_MAX], sb[SHOWBUF];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "parameter '%s': %s",
+                         show(sb, sizeof sb, path, strlen(path)), msg);
+}
+
+/* A name [A-Za-z0-9_]+ at *p into buf; false when empty or too long. */
+static bool path_word(const char **p, char *buf) {
+  size_t n = 0;
+  while (isalnum((unsigned char)**p) || **p == '_') {
+    if (n + 1 >= PATH_WORD) return false;
+    buf[n++] = *(*p)++;
+  }
+  buf[n] = '\0';
+  return n > 0;
+}
+
+/* An optional "[digits]" at *p: *out = -1 when absent.  Indexes beyond
+ * LONG_MAX / 10 are simply out of range for any model. */
+static bool path_index(const char **p, long *out) {
+  *out = -1;
+  if (**p != '[') return true;
+  (*p)++;
+  long v = 0;
+  if (!isdigit((unsigned char)**p)) return false;
+  while (isdigit((unsigned char)**p)) {
+    if (v > LONG_MAX / 10 - 1) v = LONG_MAX / 10 - 1; /* saturate: reported as out of range */
+    v = v * 10 + (*(*p)++ - '0');
+  }
+  if (*(*p)++ != ']') return false;
+  *out = v;
+  return true;
+}
+
+static bool path_split(const char *path, ppath *pp) {
+  const char *p = path;
+  pp->key[0] = '\0';
+  pp->sub = -1;
+  if (!path_word(&p, pp->sec) || !path_index(&p, &pp->idx)) return false;
+  if (*p == '.') {
+    p++;
+    if (!path_word(&p, pp->key) || !path_index(&p, &pp->sub)) return false;
+  }
+  return *p == '\0';
+}
+
+/* The storage of one numeric value a path names, and how to convert. */
+typedef enum pkind { P_DOUBLE, P_INT, P_BOOL, P_NU } pkind;
+typedef struct ptarget {
+  char *addr;   /* double or int; for P_NU the material */
+  pkind kind;
+  int pair;     /* F_ENDS without an end index: both ends (addr is the first) */
+  int *present; /* a mapping section's `present` flag, set by a successful set; else NULL */
+} ptarget;
+
+/* The struct of a mapping section in the model, and its size. */
+static char *single_entry(const whirl_model *m, whirl_section sec, size_t *size) {
+  switch (sec) {
+  default: *size = 0; return NULL;
+  }
+}
+
+static whirl_status path_resolve(const whirl_model *m, const char *path, ptarget *t, bool for_set,
+                                 whirl_error *err) {
+  ppath pp;
+  char hint[PATH_WORD + 32];
+  if (!path) return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "no parameter path given");
+  if (!m) return param_fail(err, path, "no model");
+  if (!path_split(path, &pp))
+    return param_fail(err, path, "malformed path: write e.g. 'masses[0].m', 'base_motion.y' or 'gravity[1]'");
+  memset(t, 0, sizeof *t);
+  if (strcmp(pp.sec, "gravity") == 0) {
+    if (pp.key[0]) return param_fail(err, path, "'gravity' is a list of 3 numbers: write 'gravity[0]' to 'gravity[2]'");
+    if (pp.idx < 0 || pp.idx > 2)
+      return param_fail(err, path, "'gravity' has 3 components: write 'gravity[0]' to 'gravity[2]'");
+    t->addr = (char *)&m->gravity[pp.idx];
+    t->kind = P_DOUBLE;
+    return WHIRL_OK;
+  }
+  if (strcmp(pp.sec, "whirl") == 0) return param_fail(err, path, "'whirl' is the format version, not a parameter");
+  if (strcmp(pp.sec, "title") == 0) return param_fail(err, path, "'title' is text, not a number");
+  const section *s = NULL;
+  for (size_t k = 0; k < N_SECTIONS && !s; k++)
+    if (strcmp(sections[k].key, pp.sec) == 0) s = &sections[k];
+  if (!s)
+    return param_fail(err, path, "unknown section '%s'%s", pp.sec,
+                      did_you_mean(hint, sizeof hint, suggest(pp.sec, strlen(pp.sec), NULL, N_TOP, top_key)));
+  size_t n, size;
+  const char *base = whirl_section_entries(m, s->sec, &n, &size);
+  size_t entry = 0;
+  if (s->single) {
+    if (pp.idx >= 0) return param_fail(err, path, "'%s' is a mapping, not a list: write '%s.<key>'", s->key, s->key);
+    if (n == 0 && !for_set) return param_fail(err, path, "the model has no '%s' section", s->key);
+  } else {
+    if (pp.idx < 0)
+      return param_fail(err, path, "'%s' is a list: give an entry index, e.g. '%s[0].%s'", s->key, s->key,
+                        pp.key[0] ? pp.key : s->fields[s->n_fields > 1].key);
+    if ((size_t)pp.idx >= n) {
+      if (n == 0) return param_fail(err, path, "index %ld is out of range: '%s' is empty in this model", pp.idx, s->key);
+      return param_fail(err, path, "index %ld is out of range: '%s' has %zu entr%s (0 to %zu)", pp.idx, s->key, n,
+                        n == 1 ? "y" : "ies", n - 1);
+    }
+    entry = (size_t)pp.idx;
+  }
+  if (!pp.key[0]) return param_fail(err, path, "name a key of the %s, e.g. '%s%s.%s'", s->what, pp.sec,
+                                    s->single ? "" : "[0]", s->fields[s->n_fields > 1].key);
+  const field *f = NULL;
+  for (size_t k = 0; k < s->n_fields && !f; k++)
+    if (strcmp(s->fields[k].key, pp.key) == 0) f = &s->fields[k];
+  if (!f)
+    return param_fail(err, path, "unknown key '%s' in %s%s", pp.key, s->what,
+                      did_you_mean(hint, sizeof hint, suggest(pp.key, strlen(pp.key), s->fields, s->n_fields, field_key)));
+  /* The entry as stored; a mapping section being set for the first time
+   * lives in the model struct all the same. */
+  char *e = s->single ? single_entry(m, s->sec, &size) : (char *)base + entry * size;
+  if (s->single) {
+    t->present = (int *)(void *)e; /* `present` is the first member of every mapping section */
+  }
+  bool list_field = f->kind == F_ENDS;
+  if (pp.sub >= 0 && !list_field) return param_fail(err, path, "'%s' is a single value, not a list", f->key);
+  switch (f->kind) {
+  case F_NUMBER:
+  case F_SPEED: t->kind = P_DOUBLE; break;
+  case F_ENDS:
+    if (pp.sub > 1) return param_fail(err, path, "'%s' has 2 ends: write '%s[0]' or '%s[1]'", f->key, f->key, f->key);
+    t->kind = P_DOUBLE;
+    t->pair = pp.sub < 0;
+    break;
+  case F_INT: t->kind = P_INT; break;
+  case F_BOOL: t->kind = P_BOOL; break;
+  case F_LABEL: return param_fail(err, path, "'%s' is a node label, not a parameter", f->key);
+  case F_NODE:
+  case F_NODE_TO:
+  case F_NODES2:
+  case F_NODE_LIST: return param_fail(err, path, "'%s' refers to nodes; only numbers can be set by path", f->key);
+  case F_MATERIAL: return param_fail(err, path, "'%s' refers to a material; only numbers can be set by path", f->key);
+  case F_NAME: return param_fail(err, path, "'%s' is a name or keyword, not a number", f->key);
+  }
+  if (s->sec == WHIRL_SEC_MATERIAL && f->slot == WHIRL_MAT_NU) {
+    /* nu is not stored: the model keeps G = E / (2 (1 + nu)). */
+    t->addr = e;
+    t->kind = P_NU;
+    return WHIRL_OK;
+  }
+  size_t width = t->kind == P_DOUBLE ? sizeof(double) * (list_field ? 2 : 1) : sizeof(int);
+  if (f->offset + width > size) /* a field only the reader keeps */
+    return param_fail(err, path, "'%s' is not kept in the model", f->key);
+  t->addr = e + f->offset + (pp.sub > 0 ? sizeof(double) : 0);
+  return WHIRL_OK;
+}
+
+whirl_status whirl_model_get_number(const whirl_model *m, const char *path, double *value, whirl_error *err) {
+  whirl_error_clear(err);
+  ptarget t;
+  whirl_status st = path_resolve(m, path, &t, false, err);
+  if (st != WHIRL_OK) return st;
+  if (!value) return param_fail(err, path, "no output value pointer");
+  double d[2];
+  int i;
+  switch (t.kind) {
+  case P_DOUBLE:
+    memcpy(d, t.addr, (t.pair ? 2 : 1) * sizeof(double));
+    if (t.pair && memcmp(&d[0], &d[1], sizeof d[0]) != 0)
+      return param_fail(err, path, "the two ends differ (%g and %g): write '[0]' or '[1]' after the key", d[0], d[1]);
+    *value = d[0];
+    break;
+  case P_INT:
+  case P_BOOL:
+    memcpy(&i, t.addr, sizeof i);
+    *value = i;
+    break;
+  case P_NU: {
+    const whirl_material *mat = (const whirl_material *)(const void *)t.addr;
+    *value = mat->E / (2.0 * mat->G) - 1.0;
+    break;
+  }
+  }
+  return WHIRL_OK;
+}
+
+whirl_status whirl_model_set_number(whirl_model *m, const char *path, double value, whirl_error *err) {
+  whirl_error_clear(err);
+  ptarget t;
+  whirl_status st = path_resolve(m, path, &t, true, err);
+  if (st != WHIRL_OK) return st;
+  if (!isfinite(value)) return param_fail(err, path, "value %g is not a finite number", value);
+  switch (t.kind) {
+  case P_DOUBLE:
+    memcpy(t.addr, &value, sizeof value);
+    if (t.pair) memcpy(t.addr + sizeof value, &value, sizeof value);
+    break;
+  case P_BOOL:
+    if (value != 0.0 && value != 1.0) return param_fail(err, path, "expected 0 or 1, got %g", value);
+    /* fall through */
+  case P_INT: {
+    if (value != floor(value) || value < INT_MIN || value > INT_MAX)
+      return param_fail(err, path, "expected an integer, got %g", value);
+    int i = (int)value;
+    memcpy(t.addr, &i, sizeof i);
+    break;
+  }
+  case P_NU: {
+    /* The bounds of an isotropic solid, as for the file's nu. */
+    if (!(value > -1.0 && value < 0.5))
+      return param_fail(err, path, "Poisson's ratio nu = %g must be in (-1, 0.5)", value);
+    whirl_material *mat = (whirl_material *)(void *)t.addr;
+    mat->G = mat->E / (2.0 * (1.0 + value));
+    break;
+  }
+  }
+  if (t.present) *t.present = 1;
+  return WHIRL_OK;
 }

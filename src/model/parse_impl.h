@@ -110,6 +110,11 @@ typedef struct whirl_srcmap {
 whirl_srcpos whirl_srcmap_get(const whirl_srcmap *map, whirl_section sec, size_t entry, int slot,
                               whirl_srcpos fallback);
 
+/* Base address, count and element size of a section's array in the model
+ * (the top level is the model itself, one entry; a mapping section such as
+ * base_motion is one entry when present, none otherwise). */
+const char *whirl_section_entries(const whirl_model *m, whirl_section sec, size_t *n, size_t *size);
+
 /* whirl_model_validate with field positions from `map` (may be NULL). */
 whirl_status whirl_model_check(const whirl_model *m, const whirl_srcmap *map, whirl_error *err);
 

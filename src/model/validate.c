@@ -84,7 +84,7 @@ whirl_status whirl_check_version(const whirl_model *m, long version, whirl_srcpo
 
 /* Base address, count and element size of a section's array.  The top level
  * is the model itself, one entry. */
-static const char *section_array(const whirl_model *m, whirl_section sec, size_t *n, size_t *size) {
+const char *whirl_section_entries(const whirl_model *m, whirl_section sec, size_t *n, size_t *size) {
   switch (sec) {
   case WHIRL_SEC_TOP: *n = 1, *size = sizeof *m; return (const char *)m;
   case WHIRL_SEC_MATERIAL: *n = m->n_materials, *size = sizeof *m->materials; return (const char *)m->materials;
@@ -479,7 +479,7 @@ whirl_status whirl_model_check(const whirl_model *m, const whirl_srcmap *map, wh
   for (int s = 0; s < WHIRL_SEC_COUNT; s++) {
     whirl_section sec = (whirl_section)s;
     size_t n, size;
-    const char *base = section_array(m, sec, &n, &size);
+    const char *base = whirl_section_entries(m, sec, &n, &size);
     for (size_t i = 0; i < n; i++) {
       const char *entry = base + i * size;
       if ((st = check_numbers(&c, sec, i, entry)) != WHIRL_OK) return st;
