@@ -13,7 +13,21 @@
  * A disk of polar inertia Jp contributes G = Jp [[0, 1], [-1, 0]] on
  * (θx, θy); with it the forward whirl (orbit in the sense of +z spin)
  * stiffens with Ω.  A bearing's K, C enter as given in f = -K q - C q' (row x
- * is (kxx, kxy)), so K and C may be unsymmetric. */
+ * is (kxx, kxy)), so K and C may be unsymmetric.
+ *
+ * Rigid links (model.h whirl_rigid_link): every slave node moves with its
+ * master as one rigid body.  For nodes on the rotor axis, with
+ * d = z_s - z_m [m] and the sign convention above (dx/dz = θy, dy/dz = -θx),
+ *     x_s = x_m + d θy_m,   y_s = y_m - d θx_m,   z_s = z_m,   θ_s = θ_m.
+ * Each full DOF is therefore live (a solver unknown), eliminated (nothing
+ * acts on it; it stays 0) or dependent (a slave DOF: a combination of at most
+ * two master DOFs, q_full = T q_live).  Assembly adds every element in the
+ * full numbering and reduces it once, M_r = Tᵀ M T (likewise C, G, K), so an
+ * element at a slave node acts on the master; loads at a slave DOF enter as
+ * Tᵀ f, and the nonlinear elements gather expanded displacements and scatter
+ * their forces and Jacobians with T.  Going from live to full is always
+ * whirl_system_expand (or whirl_system_dof_terms for single DOFs), so output
+ * at a slave node shows the rigid-body motion. */
 #ifndef WHIRL_SYSTEM_H
 #define WHIRL_SYSTEM_H
 
@@ -32,6 +46,17 @@ extern "C" {
 enum { WHIRL_DOF_X = 0, WHIRL_DOF_Y, WHIRL_DOF_Z, WHIRL_DOF_TX, WHIRL_DOF_TY, WHIRL_DOF_TZ };
 #define WHIRL_NODE_GENERATED (-1L) /* label of an interior mesh node created by `divisions` */
 
+/* A dependent full DOF (a slave DOF of a rigid link):
+ *     q[full] = Σ_k coef[k] q[master[k]]   (k < n_terms). */
+typedef struct whirl_dof_dep {
+  size_t full;      /* the dependent DOF, 6 node + dof */
+  size_t link;      /* index of the model's rigid link (whirl_model.rigid_links) that makes it dependent */
+  int n_terms;      /* 1 (same DOF of the master) or 2 (a translation also following a tilt) */
+  size_t master[2]; /* master full DOFs (the master node's DOF of the same type first, then its tilt) */
+  long live[2];     /* their live indexes, -1 when that master DOF is eliminated (the term is then 0) */
+  double coef[2];   /* 1 [-] for the same DOF; d or -d [m/rad] for x following θy, y following θx */
+} whirl_dof_dep;
+
 typedef struct whirl_system {
   size_t n_nodes;        /* FE nodes: the model's nodes first (same order), then interior mesh nodes */
   double *node_z;        /* axial position of each FE node [m] */
@@ -40,6 +65,10 @@ typedef struct whirl_system {
   size_t n;              /* live DOFs (matrix dimension) */
   long *live_of_full;    /* n_full: live index of each full DOF, -1 when eliminated */
   size_t *full_of_live;  /* n: full DOF index (6 node + dof) of each live DOF */
+  size_t n_dep;          /* dependent DOFs: 6 per slave node of a rigid link */
+  whirl_dof_dep *dep;    /* n_dep, ascending by full DOF */
+  long *dep_of_full;     /* n_full: index into dep of each dependent full DOF, -1 otherwise;
+                            NULL when the model has no rigid links (then n_dep = 0) */
   whirl_csc M;           /* mass [kg, kg m^2] (n x n, symmetric) */
   whirl_csc C;           /* damping [N s/m, N m s/rad] (n x n) */
   whirl_csc G;           /* gyroscopic, multiplies Ω q' (n x n, skew-symmetric) [kg m^2] */
@@ -73,8 +102,9 @@ whirl_status whirl_system_nl_forces(const whirl_system *sys, const double *q, co
  * t = 0, φ = 0, no states, no base motion). */
 typedef struct whirl_system_point {
   double t;                /* time [s] */
-  const double *q;         /* n_full displacements [m, rad] */
-  const double *qd;        /* n_full velocities [m/s, rad/s]; NULL = at rest */
+  const double *q;         /* n_full displacements [m, rad], dependent (slave) DOFs filled in
+                              (whirl_system_expand): elements at a slave node read them */
+  const double *qd;        /* n_full velocities [m/s, rad/s], likewise; NULL = at rest */
   double phi;              /* spin angle [rad] */
   double phid;             /* spin speed [rad/s] */
   const double *s;         /* whirl_system_nl_n_states(sys) internal states, the elements' in element
@@ -96,7 +126,9 @@ void whirl_system_nl_point(const whirl_system *sys, size_t k, const whirl_system
                            double *qe, double *qde, whirl_nl_point *out);
 
 /* All elements at x: f (n live) gets += the forces; K_nl, C_nl (may be NULL)
- * get the live-DOF triplets of -df/dq, -df/dq'; sd (may be NULL) receives the
+ * get the live-DOF triplets of -df/dq, -df/dq' (an element DOF at a slave
+ * node of a rigid link is scattered to its master's live DOFs: Tᵀ f,
+ * Tᵀ (df/dq) T); sd (may be NULL) receives the
  * state rates (whirl_system_nl_n_states entries, element order). */
 whirl_status whirl_system_nl_eval(const whirl_system *sys, const whirl_system_point *x, double *f,
                                   whirl_triplets *K_nl, whirl_triplets *C_nl, double *sd, whirl_error *err);
@@ -107,8 +139,28 @@ whirl_status whirl_system_nl_eval(const whirl_system *sys, const whirl_system_po
 whirl_status whirl_system_linearize(const whirl_system *sys, const double *q0, double phid,
                                     whirl_system **out, whirl_error *err);
 
-/* Live DOF of (FE node, dof), -1 when eliminated. */
+/* Live DOF of (FE node, dof), -1 when eliminated or dependent (a slave DOF
+ * of a rigid link; see whirl_system_dof_terms). */
 long whirl_system_dof(const whirl_system *sys, size_t fe_node, int dof);
+
+/* The live DOFs a full DOF is made of: q[full] = Σ_k coef[k] q_live[live[k]].
+ * Returns the number of terms: 1 for a live DOF (itself, coefficient 1),
+ * 0 for an eliminated DOF or an out-of-range index, 1 or 2 for a dependent
+ * DOF (terms on eliminated master DOFs and zero coefficients left out).  A
+ * generalised force F on the full DOF enters the live equations as
+ * coef[k] F on row live[k] (Tᵀ). */
+size_t whirl_system_dof_terms(const whirl_system *sys, size_t full, size_t live[2], double coef[2]);
+
+/* q_full (n_full) = T q_live (n): live values, dependent DOFs from their
+ * masters, eliminated DOFs 0.  The strided form reads q_live[stride i] and
+ * writes q_full[stride f] (stride 2 on a double complex array cast to
+ * double * expands the real parts, offset by one the imaginary parts). */
+void whirl_system_expand(const whirl_system *sys, const double *q_live, double *q_full);
+void whirl_system_expand_strided(const whirl_system *sys, const double *q_live, double *q_full, size_t stride);
+
+/* Recompute the dependent entries of a full vector from its live entries (in
+ * place, stride as above): for code that scattered live values itself. */
+void whirl_system_fill_dependent(const whirl_system *sys, double *q_full, size_t stride);
 
 #ifdef __cplusplus
 }

@@ -135,8 +135,10 @@ static int parse_offsets(const char *text, const whirl_model *md, const whirl_sy
     buf[vlen] = '\0';
     if (parse_length(buf, &v)) goto bad;
     if (all) {
-      for (size_t k = 0; k < sys->n_nodes; k++)
-        if (whirl_system_dof(sys, k, d) >= 0) off[6 * k + (size_t)d] += v;
+      size_t li[2];
+      double cf[2];
+      for (size_t k = 0; k < sys->n_nodes; k++) /* slave nodes of rigid links translate with their masters */
+        if (whirl_system_dof_terms(sys, 6 * k + (size_t)d, li, cf) > 0) off[6 * k + (size_t)d] += v;
     } else {
       long node = whirl_model_find_node(md, id);
       if (node < 0) {
@@ -144,7 +146,9 @@ static int parse_offsets(const char *text, const whirl_model *md, const whirl_sy
         rc = WHIRL_EXIT_FAIL;
         break;
       }
-      if (whirl_system_dof(sys, (size_t)node, d) < 0) {
+      size_t li[2];
+      double cf[2];
+      if (whirl_system_dof_terms(sys, 6 * (size_t)node + (size_t)d, li, cf) == 0) {
         fprintf(stderr, "whirl transient: --offset: node %ld has no DOF %.*s (no mass or stiffness there)\n", id,
                 (int)(c2 - c1 - 1), c1 + 1);
         rc = WHIRL_EXIT_FAIL;

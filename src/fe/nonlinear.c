@@ -12,8 +12,11 @@ size_t whirl_system_nl_n_states(const whirl_system *sys) {
   return n;
 }
 
-static long live_dof(const whirl_system *sys, const whirl_nl_element *e, size_t d) {
-  return sys->live_of_full[WHIRL_DOF_PER_NODE * e->node[d / WHIRL_DOF_PER_NODE] + d % WHIRL_DOF_PER_NODE];
+/* Live DOFs and coefficients of element DOF d (a slave DOF of a rigid link
+ * stands for its master's DOFs: force scattered with Tᵀ, Jacobian Tᵀ J T). */
+static size_t elem_terms(const whirl_system *sys, const whirl_nl_element *e, size_t d, size_t live[2], double c[2]) {
+  return whirl_system_dof_terms(sys, WHIRL_DOF_PER_NODE * e->node[d / WHIRL_DOF_PER_NODE] + d % WHIRL_DOF_PER_NODE,
+                                live, c);
 }
 
 void whirl_system_nl_point(const whirl_system *sys, size_t k, const whirl_system_point *x, size_t s_offset,
@@ -49,14 +52,20 @@ whirl_status whirl_system_nl_eval(const whirl_system *sys, const whirl_system_po
       return s;
     s_off += ns;
     for (size_t i = 0; i < nd; i++) {
-      long li = live_dof(sys, e, i);
-      if (li < 0) continue; /* masked out: the element applies nothing there */
-      if (f) f[li] += fe[i];
-      for (size_t j = 0; j < nd; j++) {
-        long lj = live_dof(sys, e, j);
-        if (lj < 0) continue;
-        if (K_nl && (s = whirl_triplets_add(K_nl, (size_t)li, (size_t)lj, -dq[j * nd + i]))) return s;
-        if (C_nl && (s = whirl_triplets_add(C_nl, (size_t)li, (size_t)lj, -dqd[j * nd + i]))) return s;
+      size_t li[2], lj[2];
+      double ci[2], cj[2];
+      size_t ni = elem_terms(sys, e, i, li, ci); /* 0: eliminated, the element applies nothing there */
+      for (size_t a = 0; a < ni; a++) {
+        if (f) f[li[a]] += ci[a] * fe[i];
+        if (!K_nl && !C_nl) continue;
+        for (size_t j = 0; j < nd; j++) {
+          size_t nj = elem_terms(sys, e, j, lj, cj);
+          for (size_t b = 0; b < nj; b++) {
+            double w = ci[a] * cj[b];
+            if (K_nl && (s = whirl_triplets_add(K_nl, li[a], lj[b], -w * dq[j * nd + i]))) return s;
+            if (C_nl && (s = whirl_triplets_add(C_nl, li[a], lj[b], -w * dqd[j * nd + i]))) return s;
+          }
+        }
       }
     }
   }
@@ -104,6 +113,8 @@ whirl_status whirl_system_linearize(const whirl_system *sys, const double *q0, d
   lin->node_label = NULL;
   lin->live_of_full = NULL;
   lin->full_of_live = NULL;
+  lin->dep = NULL;
+  lin->dep_of_full = NULL;
   lin->f_static = NULL;
   memset(&lin->M, 0, sizeof lin->M);
   memset(&lin->C, 0, sizeof lin->C);
@@ -115,6 +126,8 @@ whirl_status whirl_system_linearize(const whirl_system *sys, const double *q0, d
   DUP_ARRAY(lin->node_label, sys->node_label, sys->n_nodes);
   DUP_ARRAY(lin->live_of_full, sys->live_of_full, sys->n_full);
   DUP_ARRAY(lin->full_of_live, sys->full_of_live, sys->n);
+  DUP_ARRAY(lin->dep, sys->dep, sys->n_dep);
+  if (sys->dep_of_full) DUP_ARRAY(lin->dep_of_full, sys->dep_of_full, sys->n_full);
   DUP_ARRAY(lin->f_static, sys->f_static, sys->n);
   if ((s = whirl_triplets_init(&tk, sys->n, sys->n, 36 * sys->n_nl + 1)) ||
       (s = whirl_triplets_init(&tc, sys->n, sys->n, 36 * sys->n_nl + 1)))

@@ -471,24 +471,26 @@ static whirl_whirl_dir orbit_sense(const double complex *shape, size_t n_nodes, 
   return WHIRL_WHIRL_NONE;
 }
 
-/* Scatter the physical displacements S ũ (live) into shape (full),
+/* Scatter the physical displacements S ũ (live) into shape (full), slave
+ * DOFs of rigid links from their masters (whirl_system_fill_dependent), then
  * normalised to max |.| = 1 with that entry real positive. */
 static void make_shape(const whirl_modal_problem *p, const double complex *ut,
                        double complex *shape) {
   const whirl_system *sys = p->sys;
   memset(shape, 0, sys->n_full * sizeof *shape);
+  for (size_t i = 0; i < sys->n; i++) shape[sys->full_of_live[i]] = p->dof_scale[i] * ut[i];
+  /* a double complex is two doubles (C11 6.2.5p13): real parts, then imaginary */
+  whirl_system_fill_dependent(sys, (double *)(void *)shape, 2);
+  whirl_system_fill_dependent(sys, (double *)(void *)shape + 1, 2);
   double amax = 0.0;
-  for (size_t i = 0; i < sys->n; i++) {
-    double complex u = p->dof_scale[i] * ut[i];
-    shape[sys->full_of_live[i]] = u;
-    if (cabs(u) > amax) amax = cabs(u);
-  }
+  for (size_t f = 0; f < sys->n_full; f++)
+    if (cabs(shape[f]) > amax) amax = cabs(shape[f]);
   if (amax == 0.0) return;
   size_t ref = 0;
-  while (cabs(shape[sys->full_of_live[ref]]) < (1.0 - WHIRL_SHAPE_TIE_REL) * amax) ref++;
-  double complex scale = 1.0 / shape[sys->full_of_live[ref]];
-  for (size_t i = 0; i < sys->n; i++) shape[sys->full_of_live[i]] *= scale;
-  shape[sys->full_of_live[ref]] = 1.0;
+  while (cabs(shape[ref]) < (1.0 - WHIRL_SHAPE_TIE_REL) * amax) ref++;
+  double complex scale = 1.0 / shape[ref];
+  for (size_t f = 0; f < sys->n_full; f++) shape[f] *= scale;
+  shape[ref] = 1.0;
 }
 
 static void describe_mode(const whirl_modal_problem *p, double complex lambda,

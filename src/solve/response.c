@@ -389,7 +389,11 @@ static whirl_status check_lateral_node(const whirl_system *sys, size_t node, con
   if (node >= sys->n_nodes)
     return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "%s node index %zu out of range (%zu nodes)", what, node,
                            sys->n_nodes);
-  if (whirl_system_dof(sys, node, WHIRL_DOF_X) < 0 || whirl_system_dof(sys, node, WHIRL_DOF_Y) < 0) {
+  size_t live[2];
+  double c[2];
+  /* a slave node of a rigid link counts: its x, y follow the master's */
+  if (!whirl_system_dof_terms(sys, WHIRL_DOF_PER_NODE * node + WHIRL_DOF_X, live, c) ||
+      !whirl_system_dof_terms(sys, WHIRL_DOF_PER_NODE * node + WHIRL_DOF_Y, live, c)) {
     long label = sys->node_label[node];
     if (label == WHIRL_NODE_GENERATED)
       return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "%s at mesh node %zu: it has no lateral (x, y) DOFs",
@@ -409,8 +413,14 @@ whirl_status whirl_unbalance_load(const whirl_system *sys, const whirl_unbalance
     if (s) return s;
     /* F_x = me Ω² e^{iφ}, F_y = -i F_x: the force rotating with the spin */
     double complex fx = ub[u].me * speed * speed * cexp(I * ub[u].phase);
-    f[whirl_system_dof(sys, ub[u].node, WHIRL_DOF_X)] += fx;
-    f[whirl_system_dof(sys, ub[u].node, WHIRL_DOF_Y)] += -I * fx;
+    /* at a slave node of a rigid link the force acts on the master (Tᵀ f):
+     * F_x also gives the moment d F_x on θy, F_y gives -d F_y on θx */
+    size_t live[2];
+    double c[2];
+    size_t nx = whirl_system_dof_terms(sys, WHIRL_DOF_PER_NODE * ub[u].node + WHIRL_DOF_X, live, c);
+    for (size_t t = 0; t < nx; t++) f[live[t]] += c[t] * fx;
+    size_t ny = whirl_system_dof_terms(sys, WHIRL_DOF_PER_NODE * ub[u].node + WHIRL_DOF_Y, live, c);
+    for (size_t t = 0; t < ny; t++) f[live[t]] += c[t] * (-I * fx);
   }
   return WHIRL_OK;
 }
@@ -473,10 +483,13 @@ static whirl_status unbalance_plan(const whirl_system *sys, const whirl_response
                                    resp_plan *plan, whirl_error *err) {
   unsigned char *loaded = calloc(sys->n ? sys->n : 1, 1);
   if (!loaded) return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "out of memory in the unbalance response");
-  for (size_t u = 0; u < o->n_unbalances; u++) {
-    loaded[whirl_system_dof(sys, o->unbalances[u].node, WHIRL_DOF_X)] = 1;
-    loaded[whirl_system_dof(sys, o->unbalances[u].node, WHIRL_DOF_Y)] = 1;
-  }
+  for (size_t u = 0; u < o->n_unbalances; u++)
+    for (int d = WHIRL_DOF_X; d <= WHIRL_DOF_Y; d++) {
+      size_t live[2];
+      double c[2];
+      size_t nt = whirl_system_dof_terms(sys, WHIRL_DOF_PER_NODE * o->unbalances[u].node + (size_t)d, live, c);
+      for (size_t t = 0; t < nt; t++) loaded[live[t]] = 1;
+    }
   whirl_status s = plan_init(plan, sys, loaded, o->method, w_symbolic, err);
   free(loaded);
   return s;
@@ -508,15 +521,26 @@ static whirl_status sweep(const resp_plan *plan, const whirl_response_opts *o, w
   double t0 = omp_get_wtime();
   size_t n = sys->n, ns = r->n_speeds, np = r->n_probes;
   solve_info *info = calloc(ns ? ns : 1, sizeof *info);
-  long *pdof = malloc((np > 0 ? 2 * np : 1) * sizeof *pdof); /* probe x, y in the solved numbering, -1: stays 0 */
-  if (!info || !pdof) {
+  /* probe x, y as up to two terms each in the solved numbering (two for a
+   * slave node of a rigid link: x_s = x_m + d θy_m); -1: stays 0 */
+  long *pdof = malloc((np > 0 ? 4 * np : 1) * sizeof *pdof);
+  double *pcoef = calloc(np > 0 ? 4 * np : 1, sizeof *pcoef);
+  if (!info || !pdof || !pcoef) {
+    free(pcoef);
     free(info);
     free(pdof);
     return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "out of memory in the unbalance response");
   }
   for (size_t p = 0; p < np; p++) {
-    pdof[2 * p] = plan->pos[whirl_system_dof(sys, r->probe[p], WHIRL_DOF_X)];
-    pdof[2 * p + 1] = plan->pos[whirl_system_dof(sys, r->probe[p], WHIRL_DOF_Y)];
+    for (int d = 0; d < 2; d++) {
+      size_t live[2];
+      double c[2];
+      size_t nt = whirl_system_dof_terms(sys, WHIRL_DOF_PER_NODE * r->probe[p] + (size_t)d, live, c);
+      for (size_t t = 0; t < 2; t++) {
+        pdof[4 * p + 2 * (size_t)d + t] = t < nt ? plan->pos[live[t]] : -1;
+        pcoef[4 * p + 2 * (size_t)d + t] = t < nt ? c[t] : 0.0;
+      }
+    }
   }
   int nt = o->n_threads > 0 ? o->n_threads : omp_get_max_threads();
   if ((size_t)nt > ns) nt = (int)ns;
@@ -542,8 +566,11 @@ static whirl_status sweep(const resp_plan *plan, const whirl_response_opts *o, w
         info[k] = plan_solve(plan, &w, sp);
         if (info[k].status == WHIRL_OK)
           for (size_t p = 0; p < np; p++) {
-            if (pdof[2 * p] >= 0) r->x[p * ns + k] = w.q[pdof[2 * p]];
-            if (pdof[2 * p + 1] >= 0) r->y[p * ns + k] = w.q[pdof[2 * p + 1]];
+            double complex xy[2] = {0.0, 0.0};
+            for (size_t e = 0; e < 4; e++)
+              if (pdof[4 * p + e] >= 0) xy[e / 2] += pcoef[4 * p + e] * w.q[pdof[4 * p + e]];
+            r->x[p * ns + k] = xy[0];
+            r->y[p * ns + k] = xy[1];
           }
       } else {
         info[k] = (solve_info){WHIRL_OK, 0, 0.0, NAN}; /* Ω = 0: no force, Q = 0 without a solve */
@@ -557,6 +584,7 @@ static whirl_status sweep(const resp_plan *plan, const whirl_response_opts *o, w
     free(fl);
   }
   free(pdof);
+  free(pcoef);
   if (blas_threads > 0) blas_threads_set(blas_threads);
   whirl_status s = WHIRL_OK;
   if (alloc_fail) s = whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "out of memory in the unbalance response");
@@ -855,9 +883,14 @@ whirl_status whirl_response_harmonic(const whirl_system *sys, double speed, cons
   int blas_threads = blas_threads_set(1); /* the same arithmetic as in a sweep */
   solve_info si = plan_solve(&plan, &w, speed);
   if (blas_threads > 0) blas_threads_set(blas_threads);
-  if (si.status) s = solve_error(err, &si, speed);
-  else
+  if (si.status) {
+    s = solve_error(err, &si, speed);
+  } else {
     for (size_t i = 0; i < plan.m; i++) q_full[sys->full_of_live[plan.sel[i]]] = w.q[i];
+    /* slave nodes of rigid links move with their masters (real and imaginary parts) */
+    whirl_system_fill_dependent(sys, (double *)(void *)q_full, 2);
+    whirl_system_fill_dependent(sys, (double *)(void *)q_full + 1, 2);
+  }
   if (stats) {
     *stats = (whirl_response_stats){.n_dof = n, .n_solved = plan.m, .nnz = plan.nnz, .method = plan.method,
                                     .n_threads = 1, .n_factor = plan.m > 0, .max_residual = si.residual,

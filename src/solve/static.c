@@ -414,7 +414,7 @@ whirl_status whirl_static_solve(const whirl_system *sys, const double *f, whirl_
     ff += f[i] * f[i];
   }
   r->residual = ff > 0.0 ? sqrt(rr / ff) : 0.0;
-  for (size_t k = 0; k < n; k++) r->q[sys->full_of_live[k]] = q[k];
+  whirl_system_expand(sys, q, r->q); /* slave nodes of rigid links move with their masters */
   free(q);
   free(x);
   free(res);

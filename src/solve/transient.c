@@ -124,12 +124,9 @@ static void eval_point(tran_ctx *c, double t, const double *y, const double *yp)
       c->ground_q[d] = c->base_amp[d] * sin(arg);
       c->ground_qd[d] = c->base_amp[d] * c->base_nu * cos(arg);
     }
-  if (c->sys->n_nl) {
-    const size_t *fl = c->sys->full_of_live;
-    for (size_t i = 0; i < n; i++) {
-      c->qf[fl[i]] = y[i];
-      c->qdf[fl[i]] = c->u[i];
-    }
+  if (c->sys->n_nl) { /* slave DOFs of rigid links included: elements there read them */
+    whirl_system_expand(c->sys, y, c->qf);
+    whirl_system_expand(c->sys, c->u, c->qdf);
   }
 }
 
@@ -188,9 +185,13 @@ static int residual(realtype t, N_Vector yy, N_Vector ypv, N_Vector rr, void *us
   for (size_t k = 0; k < c->n_ub; k++) {
     const tran_unbalance *b = &c->ub[k];
     double th = c->phi + b->beta, cs = cos(th), sn = sin(th);
-    r[b->lx] -= b->me * (W2 * cs + Wd * sn);
-    r[b->ly] -= b->me * (W2 * sn - Wd * cs);
-    coupling += b->me * (c->a[b->ly] * cs - c->a[b->lx] * sn);
+    double fxy[2] = {b->me * (W2 * cs + Wd * sn), b->me * (W2 * sn - Wd * cs)}, acc[2] = {0.0, 0.0};
+    for (int a = 0; a < 2; a++)
+      for (size_t j = 0; j < b->n[a]; j++) {
+        r[b->l[a][j]] -= b->coef[a][j] * fxy[a];
+        acc[a] += b->coef[a][j] * c->a[b->l[a][j]];
+      }
+    coupling += b->me * (acc[1] * cs - acc[0] * sn);
   }
   if (c->has_base)
     for (int d = 0; d < 6; d++) {
@@ -282,8 +283,11 @@ static void put_csc(jac_sink *k, const whirl_csc *A, double alpha, int velocity)
     }
 }
 
-static long live_of_elem(const whirl_system *sys, const whirl_nl_element *e, size_t d) {
-  return sys->live_of_full[WHIRL_DOF_PER_NODE * e->node[d / WHIRL_DOF_PER_NODE] + d % WHIRL_DOF_PER_NODE];
+/* Live DOFs and coefficients of element DOF d (two at a slave node of a
+ * rigid link, none when eliminated). */
+static size_t elem_terms(const whirl_system *sys, const whirl_nl_element *e, size_t d, size_t live[2], double c[2]) {
+  return whirl_system_dof_terms(sys, WHIRL_DOF_PER_NODE * e->node[d / WHIRL_DOF_PER_NODE] + d % WHIRL_DOF_PER_NODE,
+                                live, c);
 }
 
 /* Forward-difference column of the element forces: F = ... - f_nl, so
@@ -294,8 +298,10 @@ static void nl_fd_column(jac_sink *k, const double *y, size_t col, int which) {
   if (k->pat) {
     for (size_t e = 0; e < sys->n_nl; e++)
       for (size_t d = 0; d < whirl_nl_ndof(&sys->nl[e]); d++) {
-        long li = live_of_elem(sys, &sys->nl[e], d);
-        if (li >= 0) put(k, (size_t)li, col, 1.0);
+        size_t li[2];
+        double cf[2];
+        size_t nt = elem_terms(sys, &sys->nl[e], d, li, cf);
+        for (size_t t = 0; t < nt; t++) put(k, li[t], col, 1.0);
       }
     return;
   }
@@ -327,11 +333,14 @@ static void nl_state_block(jac_sink *k, const double *y, size_t e) {
     for (size_t a = 0; a < ns; a++) {
       for (size_t b = 0; b < ns; b++) put(k, row0 + a, row0 + b, 1.0);
       for (size_t d = 0; d < nd; d++) {
-        long li = live_of_elem(sys, el, d);
-        if (li < 0) continue;
-        put(k, (size_t)li, row0 + a, 1.0);      /* force on DOF li vs state a */
-        put(k, row0 + a, (size_t)li, 1.0);      /* rate a vs q_li */
-        put_u(k, row0 + a, (size_t)li, 1.0);    /* rate a vs velocity li */
+        size_t li[2];
+        double cf[2];
+        size_t nt = elem_terms(sys, el, d, li, cf);
+        for (size_t t = 0; t < nt; t++) {
+          put(k, li[t], row0 + a, 1.0);   /* force on DOF li vs state a */
+          put(k, row0 + a, li[t], 1.0);   /* rate a vs q_li */
+          put_u(k, row0 + a, li[t], 1.0); /* rate a vs velocity li */
+        }
       }
       if (c->free_spin) {
         put(k, row0 + a, c->i_phi, 1.0);
@@ -358,15 +367,19 @@ static void nl_state_block(jac_sink *k, const double *y, size_t e) {
     s[b] = keep;
     if (st) break;
     for (size_t d = 0; d < nd; d++) {
-      long li = live_of_elem(sys, el, d);
-      if (li >= 0) put(k, (size_t)li, row0 + b, -(f1[d] - f0[d]) / h);
+      size_t li[2];
+      double cf[2];
+      size_t nt = elem_terms(sys, el, d, li, cf);
+      for (size_t t = 0; t < nt; t++) put(k, li[t], row0 + b, -cf[t] * (f1[d] - f0[d]) / h);
     }
     for (size_t a = 0; a < ns; a++) put(k, row0 + a, row0 + b, -(g1[a] - g0[a]) / h);
   }
   /* rates vs the element's displacements and velocities */
   for (size_t d = 0; d < nd && !st; d++) {
-    long li = live_of_elem(sys, el, d);
-    if (li < 0) continue;
+    size_t li[2];
+    double cf[2];
+    size_t nt = elem_terms(sys, el, d, li, cf); /* d(rate)/d(q_live) = Σ_d d(rate)/d(qe_d) coef */
+    if (nt == 0) continue;
     for (int vel = 0; vel < 2 && !st; vel++) {
       double *z = vel ? qde : qe, h = fd_step(z[d]), keep = z[d];
       z[d] += h;
@@ -374,8 +387,10 @@ static void nl_state_block(jac_sink *k, const double *y, size_t e) {
       z[d] = keep;
       for (size_t a = 0; a < ns && !st; a++) {
         double v = -(g1[a] - g0[a]) / h;
-        if (vel) put_u(k, row0 + a, (size_t)li, v);
-        else put(k, row0 + a, (size_t)li, v);
+        for (size_t t = 0; t < nt; t++) {
+          if (vel) put_u(k, row0 + a, li[t], cf[t] * v);
+          else put(k, row0 + a, li[t], cf[t] * v);
+        }
       }
     }
   }
@@ -424,16 +439,21 @@ static void jac_fill(jac_sink *k, double t, const double *y, const double *yp) {
     for (size_t b = 0; b < c->n_ub; b++) {
       const tran_unbalance *ub = &c->ub[b];
       double th = c->phi + ub->beta, cs = cos(th), sn = sin(th), me = ub->me;
-      put(k, ub->lx, c->i_phi, -me * (-W * W * sn + Wd * cs));
-      put(k, ub->ly, c->i_phi, -me * (W * W * cs + Wd * sn));
-      put2(k, ub->lx, c->i_speed, -2.0 * me * W * cs, -me * sn);
-      put2(k, ub->ly, c->i_speed, -2.0 * me * W * sn, me * cs);
-      if (!c->opts->no_unbalance_torque) {
-        size_t vx = n + (size_t)c->vel_of[ub->lx], vy = n + (size_t)c->vel_of[ub->ly];
-        put(k, c->i_speed, c->i_phi, me * (-c->a[ub->ly] * sn - c->a[ub->lx] * cs));
-        put2(k, c->i_speed, vx, 0.0, -me * sn);
-        put2(k, c->i_speed, vy, 0.0, me * cs);
-      }
+      /* per axis a (x, y): d(force)/dφ, d(force)/dΩ, d(force)/dΩ' */
+      const double dphi[2] = {-me * (-W * W * sn + Wd * cs), -me * (W * W * cs + Wd * sn)};
+      const double dW[2] = {-2.0 * me * W * cs, -2.0 * me * W * sn}, dWd[2] = {-me * sn, me * cs};
+      const double dacc[2] = {-me * sn, me * cs}; /* coupling = me (a_y cos - a_x sin) */
+      double acc[2] = {0.0, 0.0};
+      for (int a = 0; a < 2; a++)
+        for (size_t j = 0; j < ub->n[a]; j++) {
+          size_t l = ub->l[a][j];
+          double cf = ub->coef[a][j];
+          acc[a] += cf * c->a[l];
+          put(k, l, c->i_phi, cf * dphi[a]);
+          put2(k, l, c->i_speed, cf * dW[a], cf * dWd[a]);
+          if (!c->opts->no_unbalance_torque) put2(k, c->i_speed, n + (size_t)c->vel_of[l], 0.0, cf * dacc[a]);
+        }
+      if (!c->opts->no_unbalance_torque) put(k, c->i_speed, c->i_phi, me * (-acc[1] * sn - acc[0] * cs));
     }
   /* spin rows */
   if (c->free_spin) {
@@ -449,14 +469,17 @@ static void jac_fill(jac_sink *k, double t, const double *y, const double *yp) {
       for (size_t e = 0; e < sys->n_nl; e++) {
         size_t nd = whirl_nl_ndof(&sys->nl[e]);
         for (size_t a = 0; a < nd; a++) {
-          long la = live_of_elem(sys, &sys->nl[e], a);
-          if (la < 0) continue;
-          for (size_t b = 0; b < nd; b++) {
-            long lb = live_of_elem(sys, &sys->nl[e], b);
-            if (lb < 0) continue;
-            put(k, (size_t)la, (size_t)lb, 1.0);
-            put_u(k, (size_t)la, (size_t)lb, 1.0);
-          }
+          size_t la[2], lb[2];
+          double ca[2], cb[2];
+          size_t na = elem_terms(sys, &sys->nl[e], a, la, ca);
+          for (size_t ta = 0; ta < na; ta++)
+            for (size_t b = 0; b < nd; b++) {
+              size_t nb = elem_terms(sys, &sys->nl[e], b, lb, cb);
+              for (size_t tb = 0; tb < nb; tb++) {
+                put(k, la[ta], lb[tb], 1.0);
+                put_u(k, la[ta], lb[tb], 1.0);
+              }
+            }
         }
       }
     } else {
@@ -668,10 +691,13 @@ static whirl_status base_matrices(tran_ctx *c, const whirl_transient_base_motion
     whirl_fe_bearing(br, Kb, Cb);
     for (int d = 0; d < 6; d++)
       for (int i = 0; i < 6; i++) {
-        long li = whirl_system_dof(sys, br->node, i);
-        if (li < 0) continue;
-        c->Kg[(size_t)d * c->n + (size_t)li] += Kb[i + 6 * d];
-        c->Cg[(size_t)d * c->n + (size_t)li] += Cb[i + 6 * d];
+        size_t li[2];
+        double cf[2]; /* rows of a slave node of a rigid link act on its master (Tᵀ) */
+        size_t nt = whirl_system_dof_terms(sys, 6 * br->node + (size_t)i, li, cf);
+        for (size_t t = 0; t < nt; t++) {
+          c->Kg[(size_t)d * c->n + li[t]] += cf[t] * Kb[i + 6 * d];
+          c->Cg[(size_t)d * c->n + li[t]] += cf[t] * Cb[i + 6 * d];
+        }
       }
   }
   memcpy(c->base_amp, b->amp, sizeof c->base_amp);
@@ -752,11 +778,21 @@ static whirl_status setup_ctx(tran_ctx *c, const whirl_system *sys, const whirl_
     if (u->node >= sys->n_nodes || !isfinite(u->me) || !isfinite(u->phase))
       return whirl_error_set(err, WHIRL_EINVAL, NULL, u->pos.line, u->pos.col,
                              "transient: unbalance %zu: bad node or values", k + 1);
-    long lx = whirl_system_dof(sys, u->node, WHIRL_DOF_X), ly = whirl_system_dof(sys, u->node, WHIRL_DOF_Y);
-    if (lx < 0 || ly < 0 || c->vel_of[lx] < 0 || c->vel_of[ly] < 0)
+    tran_unbalance *b = &c->ub[c->n_ub];
+    *b = (tran_unbalance){.me = u->me, .beta = u->phase};
+    int massive = 1;
+    for (int a = 0; a < 2; a++) { /* x, y; at a slave node of a rigid link, the master's DOFs */
+      b->n[a] = whirl_system_dof_terms(sys, 6 * u->node + (size_t)a, b->l[a], b->coef[a]);
+      if (b->n[a] == 0) massive = 0;
+      for (size_t t = 0; t < b->n[a]; t++)
+        if (c->vel_of[b->l[a][t]] < 0) massive = 0;
+    }
+    if (!massive)
       return whirl_error_set(err, WHIRL_EINVAL, NULL, u->pos.line, u->pos.col,
-                             "transient: unbalance %zu: its node has no mass in x and y", k + 1);
-    c->ub[c->n_ub++] = (tran_unbalance){(size_t)lx, (size_t)ly, u->me, u->phase};
+                             "transient: unbalance %zu: its node has no mass in x and y (at a slave node of a "
+                             "rigid link: the master's x, y and tilts need mass)",
+                             k + 1);
+    c->n_ub++;
   }
   if (o->base && (s = base_matrices(c, o->base, err))) return s;
 
@@ -788,13 +824,17 @@ whirl_status whirl_transient_static_offset(const whirl_system *sys, const whirl_
   }
   for (size_t k = 0; k < n_terms && !s; k++) {
     const whirl_offset *t = &terms[k];
-    long l = t->node < sys->n_nodes && t->dof >= 0 && t->dof < 6 ? whirl_system_dof(sys, t->node, t->dof) : -1;
-    if (l < 0 || !isfinite(t->value)) {
+    size_t li[2];
+    double cf[2];
+    size_t nt = t->node < sys->n_nodes && t->dof >= 0 && t->dof < 6
+                    ? whirl_system_dof_terms(sys, 6 * t->node + (size_t)t->dof, li, cf)
+                    : 0;
+    if (nt == 0 || !isfinite(t->value)) {
       s = whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "offset %zu: no such DOF or a non-finite value", k + 1);
       break;
     }
     memset(f, 0, sys->n * sizeof *f);
-    f[l] = 1.0; /* unit load [N or N m] */
+    for (size_t i = 0; i < nt; i++) f[li[i]] += cf[i]; /* unit load [N or N m] there (Tᵀ at a slave node) */
     if ((s = whirl_static_solve(tan, f, &def, err))) break;
     double at = def->q[6 * t->node + (size_t)t->dof];
     if (!(fabs(at) > 0.0) || !isfinite(at)) {
@@ -881,9 +921,16 @@ static void record(tran_ctx *c, whirl_trajectory *tr, double t, const double *y,
   tr->speed[k] = c->speed;
   for (size_t p = 0; p < tr->n_probes; p++)
     for (int d = 0; d < 6; d++) {
-      long l = c->sys->live_of_full[6 * tr->probe[p] + (size_t)d];
-      tr->q[k * w + 6 * p + (size_t)d] = l >= 0 ? y[l] : 0.0;
-      if (tr->qd) tr->qd[k * w + 6 * p + (size_t)d] = l >= 0 ? c->u[l] : 0.0;
+      size_t li[2];
+      double cf[2];
+      size_t nt = whirl_system_dof_terms(c->sys, 6 * tr->probe[p] + (size_t)d, li, cf); /* slaves: rigid motion */
+      double q = 0.0, v = 0.0;
+      for (size_t j = 0; j < nt; j++) {
+        q += cf[j] * y[li[j]];
+        v += cf[j] * c->u[li[j]];
+      }
+      tr->q[k * w + 6 * p + (size_t)d] = q;
+      if (tr->qd) tr->qd[k * w + 6 * p + (size_t)d] = v;
     }
 }
 
@@ -1005,9 +1052,34 @@ whirl_status whirl_transient_solve(const whirl_system *sys0, const whirl_transie
     if (m >= 0) y0[c.n + (size_t)m] = v0;
     yp0[i] = v0; /* q' = v; a guess for a massless DOF, which IDACalcIC corrects */
   }
+  /* a slave DOF of a rigid link may carry an offset only as its master's
+   * rigid motion (as whirl_transient_static_offset and a rigid translation
+   * give it): anything else could not be represented */
+  for (size_t k = 0; k < sys->n_dep; k++) {
+    const whirl_dof_dep *dp = &sys->dep[k];
+    const double *vec[2] = {o->q_offset, o->qd_init};
+    for (int which = 0; which < 2; which++) {
+      if (!vec[which]) continue;
+      double want = 0.0, scale = fabs(vec[which][dp->full]);
+      for (int t = 0; t < dp->n_terms; t++) {
+        double v = vec[which][dp->master[t]] * (dp->live[t] >= 0 ? dp->coef[t] : 0.0);
+        want += v;
+        scale = fmax(scale, fabs(v));
+      }
+      if (fabs(vec[which][dp->full] - want) > 1e-9 * scale) {
+        s = whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0,
+                            "transient: initial %s on DOF %zu of node %ld, a slave of rigid link %zu, is not the "
+                            "rigid-body motion of its master (%.6g expected, %.6g given): give it at the master",
+                            which ? "velocity" : "offset", dp->full % 6, sys->node_label[dp->full / 6], dp->link + 1,
+                            want, vec[which][dp->full]);
+        goto done;
+      }
+    }
+  }
   if (o->q_offset || o->qd_init)
     for (size_t f = 0; f < sys->n_full; f++)
-      if (sys->live_of_full[f] < 0 && ((o->q_offset && o->q_offset[f] != 0.0) || (o->qd_init && o->qd_init[f] != 0.0))) {
+      if (sys->live_of_full[f] < 0 && !(sys->dep_of_full && sys->dep_of_full[f] >= 0) &&
+          ((o->q_offset && o->q_offset[f] != 0.0) || (o->qd_init && o->qd_init[f] != 0.0))) {
         s = whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0,
                             "transient: initial offset or velocity on DOF %zu of node %ld, which the model does not "
                             "have (no mass and no stiffness there)",

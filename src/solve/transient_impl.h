@@ -37,10 +37,16 @@ typedef struct tran_ls_type {
 
 extern const tran_ls_type whirl_tran_ls_dense, whirl_tran_ls_klu;
 
+/* An unbalance at a node whose x and y are each a combination of at most two
+ * live DOFs (one for an ordinary node; at a slave node of a rigid link
+ * x_s = x_m + d θy_m, y_s = y_m - d θx_m): the force enters row l[a][t] with
+ * coef[a][t], and the node's acceleration is Σ coef a_l. */
 typedef struct tran_unbalance {
-  size_t lx, ly;   /* live DOFs of the node's x, y */
-  double me;       /* [kg m] */
-  double beta;     /* phase [rad] */
+  size_t n[2];       /* terms of x (a = 0) and y (a = 1) */
+  size_t l[2][2];    /* their live DOFs */
+  double coef[2][2]; /* their coefficients [-, m/rad] */
+  double me;         /* [kg m] */
+  double beta;       /* phase [rad] */
 } tran_unbalance;
 
 struct tran_ctx {
