@@ -36,6 +36,16 @@
  *                      differences (any L/D), with the squeeze and whirl
  *                      terms; slow (a sparse solve per evaluation, see
  *                      docs/fluid-film.md for timings).
+ *   whirl_film_seed002_printed
+ *                      the long-bearing Cartesian forces exactly as printed
+ *                      in seed 002 (its eqs. 15, 16 and 19: an extra π, the
+ *                      wedge term's sign and the whirl sign inside it
+ *                      reversed, no square root in the arctangent, the
+ *                      attitude from the ABSOLUTE journal position).  A
+ *                      labelled variant for reproducing that paper, never
+ *                      the default; pi_film only.  Its force depends on the
+ *                      journal's absolute position as well as the relative
+ *                      one (whirl_film_force_xy_abs).
  *
  * Film regions (cavitation), whirl_film_cavitation:
  *   pi_film            the classical fixed half film: short and finite
@@ -85,10 +95,11 @@ typedef struct whirl_film_model whirl_film_model;
 extern const whirl_film_model *const whirl_film_short;
 extern const whirl_film_model *const whirl_film_long;
 extern const whirl_film_model *const whirl_film_finite;
-/* All models, NULL-terminated: {short, long, finite, NULL}. */
+extern const whirl_film_model *const whirl_film_seed002_printed;
+/* All models, NULL-terminated: {short, long, finite, seed002_printed, NULL}. */
 extern const whirl_film_model *const whirl_film_models[];
 
-/* "short", "long" or "finite".  Never NULL. */
+/* "short", "long", "finite" or "seed002_printed".  Never NULL. */
 const char *whirl_film_model_name(const whirl_film_model *model);
 /* Look a model up by name; WHIRL_EINVAL (listing the names) if unknown. */
 whirl_status whirl_film_model_find(const char *name, const whirl_film_model **model,
@@ -173,6 +184,16 @@ whirl_status whirl_film_force_xy(const whirl_film_bearing *b, const double d[2],
                                  const double v[2], double omega, double f[2], double dfdd[4],
                                  double dfdv[4], whirl_error *err);
 
+/* The same when the model may also depend on the journal's absolute position
+ * a [m] (seed002_printed projects with its attitude atan2(a_y, a_x)); dfda
+ * (NULL when not needed) = ∂f_i/∂a_j at fixed d, row-major [N/m], zero for
+ * every consistent model.  a = NULL means a = d (bearing at the origin);
+ * whirl_film_force_xy is that case.  At a = 0 the printed variant takes the
+ * attitude 0 and dfda = 0 (its formula is undefined there). */
+whirl_status whirl_film_force_xy_abs(const whirl_film_bearing *b, const double d[2], const double v[2],
+                                     double omega, const double a[2], double f[2], double dfdd[4],
+                                     double dfdv[4], double dfda[4], whirl_error *err);
+
 /* ---- static operating point and linearised coefficients -------------- */
 
 typedef struct whirl_film_equilibrium {
@@ -208,7 +229,10 @@ whirl_status whirl_film_linearize(const whirl_film_bearing *b, const double d[2]
  * DOFs x, y of the journal node (and of the bearing node when it has two),
  * force on the journal from the relative position and velocity, spin from
  * whirl_nl_point.phid, the opposite force on the bearing node; no internal
- * states; margin = (eps_max - ε) c [m], "film rupture / contact". */
+ * states; margin = (eps_max - ε) c [m], "film rupture / contact".  The
+ * seed002_printed model also sees the journal node's own displacement as its
+ * absolute position (to ground with base motion: relative to the moving
+ * ground). */
 extern const whirl_nl_type whirl_film_nl_type;
 
 /* Fill *e with a film element between FE node `node` (journal) and `to`

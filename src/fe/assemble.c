@@ -18,6 +18,8 @@ const size_t whirl_fe_n_linear_kinds = sizeof whirl_fe_linear_kinds / sizeof whi
 
 const whirl_fe_nl_kind whirl_fe_nl_kinds[] = {
     {"magnet_bearings", whirl_fe_magnet_count, whirl_fe_magnet_make},
+    {"journal_bearings", whirl_fe_journal_count, whirl_fe_journal_make},
+    {"magnetic_controls", whirl_fe_magnetic_control_count, whirl_fe_magnetic_control_make},
 };
 const size_t whirl_fe_n_nl_kinds = sizeof whirl_fe_nl_kinds / sizeof whirl_fe_nl_kinds[0];
 

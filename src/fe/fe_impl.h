@@ -125,6 +125,15 @@ extern const size_t whirl_fe_n_nl_kinds;
 /* The rows of whirl_fe_nl_kinds (magnet_bearing.c). */
 size_t whirl_fe_magnet_count(const whirl_model *model);
 whirl_status whirl_fe_magnet_make(const whirl_fe_mesh *mesh, size_t i, whirl_nl_element *e, whirl_error *err);
+/* journal_bearing.c: oil films; magnetic_control.c: PD / Bouc-Wen magnetic controls. */
+size_t whirl_fe_journal_count(const whirl_model *model);
+whirl_status whirl_fe_journal_make(const whirl_fe_mesh *mesh, size_t i, whirl_nl_element *e, whirl_error *err);
+size_t whirl_fe_magnetic_control_count(const whirl_model *model);
+whirl_status whirl_fe_magnetic_control_make(const whirl_fe_mesh *mesh, size_t i, whirl_nl_element *e,
+                                            whirl_error *err);
+struct whirl_film_bearing;
+/* The film bearing of a model entry (R = D/2, codes mapped); WHIRL_EINVAL for an unknown code. */
+whirl_status whirl_fe_journal_bearing(const whirl_journal_bearing *jb, struct whirl_film_bearing *b);
 
 /* The rows of whirl_fe_linear_kinds (timoshenko.c, mass.c, bearing.c). */
 size_t whirl_fe_rod_count(const whirl_model *model);

@@ -38,8 +38,10 @@
 const whirl_film_model *const whirl_film_short = &whirl_film_short_type;
 const whirl_film_model *const whirl_film_long = &whirl_film_long_type;
 const whirl_film_model *const whirl_film_finite = &whirl_film_finite_type;
+const whirl_film_model *const whirl_film_seed002_printed = &whirl_film_seed002_printed_type;
 const whirl_film_model *const whirl_film_models[] = {&whirl_film_short_type, &whirl_film_long_type,
-                                                     &whirl_film_finite_type, NULL};
+                                                     &whirl_film_finite_type, &whirl_film_seed002_printed_type,
+                                                     NULL};
 
 static const whirl_film_model *model_of(const whirl_film_bearing *b) {
   return b->model ? b->model : &whirl_film_short_type;
@@ -57,7 +59,7 @@ whirl_status whirl_film_model_find(const char *name, const whirl_film_model **mo
       return WHIRL_OK;
     }
   return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0,
-                         "unknown film model '%s' (expected short, long or finite)",
+                         "unknown film model '%s' (expected short, long, finite or seed002_printed)",
                          name ? name : "(null)");
 }
 
@@ -289,19 +291,31 @@ whirl_status whirl_film_force_polar(const whirl_film_bearing *b, const whirl_fil
 
 /* ---- Cartesian ------------------------------------------------------------ */
 
-/* out = Q M Q^T / c, row-major 2 x 2, Q = [e_r e_t]. */
-static void rotate(double cph, double sph, const double M[4], double c, double out[4]) {
-  const double Q[4] = {cph, -sph, sph, cph};
+/* out = P M Q^T / c, row-major 2 x 2, P = [e_r e_t] at the projection angle
+ * (cpa, spa), Q at the attitude (cph, sph) of the relative position (P = Q
+ * for every consistent model). */
+static void rotate2(double cpa, double spa, double cph, double sph, const double M[4], double c, double out[4]) {
+  const double P[4] = {cpa, -spa, spa, cpa}, Q[4] = {cph, -sph, sph, cph};
   double T[4];
   for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) T[2 * i + j] = Q[2 * i] * M[j] + Q[2 * i + 1] * M[2 + j];
+    for (int j = 0; j < 2; j++) T[2 * i + j] = P[2 * i] * M[j] + P[2 * i + 1] * M[2 + j];
   for (int i = 0; i < 2; i++)
     for (int j = 0; j < 2; j++) out[2 * i + j] = (T[2 * i] * Q[2 * j] + T[2 * i + 1] * Q[2 * j + 1]) / c;
 }
 
-/* b ready; no argument checks beyond finiteness (the hot path of the element). */
+/* b ready; no argument checks beyond finiteness (the hot path of the element).
+ * a: the journal's absolute position, used only by a model with
+ * attitude_absolute (NULL = d); dfda likewise (zeroed otherwise).
+ *
+ * attitude_absolute (seed 002's eq. 19): f = P p(ε, u, w) with P the frame at
+ * the absolute attitude φ_a and (ε, u, w) from the relative d, v.  Then
+ *     ∂f/∂v = P [p_u p_w] Q^T / c,
+ *     ∂f/∂d = P [p_ε  g'/ε] Q^T / c,  g' = p_u w - p_w u
+ * (only u and w turn with the relative attitude; the frame P does not), and
+ *     ∂f/∂a = (∂P/∂φ_a p) (e_t(φ_a))^T / |a|,  ∂P/∂φ_a p = (-f_r s_a - f_t c_a, f_r c_a - f_t s_a). */
 static whirl_status film_xy(const whirl_film_bearing *b, const double d[2], const double v[2],
-                            double omega, double f[2], double *dfdd, double *dfdv, whirl_error *err) {
+                            double omega, const double *a, double f[2], double *dfdd, double *dfdv,
+                            double *dfda, whirl_error *err) {
   const double c = b->c, e = hypot(d[0], d[1]), eps = e / c;
   if (!isfinite(e) || !isfinite(v[0]) || !isfinite(v[1]) || !isfinite(omega))
     return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0,
@@ -313,17 +327,32 @@ static whirl_status film_xy(const whirl_film_bearing *b, const double d[2], cons
     sph = d[1] / e;
   }
   whirl_film_kin k = {eps, (v[0] * cph + v[1] * sph) / c, (-v[0] * sph + v[1] * cph) / c, omega};
-  const int jac = dfdd || dfdv;
+  const int absolute = model_of(b)->attitude_absolute;
+  double cpa = cph, spa = sph, ra = 0.0; /* projection frame and |a| */
+  if (dfda) memset(dfda, 0, 4 * sizeof *dfda);
+  if (absolute && a) {
+    if (!isfinite(a[0]) || !isfinite(a[1]))
+      return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "fluid film: non-finite absolute journal position");
+    ra = hypot(a[0], a[1]);
+    cpa = ra > 0 ? a[0] / ra : 1.0;
+    spa = ra > 0 ? a[1] / ra : 0.0;
+  }
+  const int jac = dfdd || dfdv || dfda;
   whirl_film_pf pf;
   unsigned differenced = 0;
   whirl_status s = film_eval_fd(b, &k, jac ? WHIRL_FILM_D_ALL : 0, &pf, &differenced, err);
   if (s) return s;
-  f[0] = pf.fr * cph - pf.ft * sph;
-  f[1] = pf.fr * sph + pf.ft * cph;
+  f[0] = pf.fr * cpa - pf.ft * spa;
+  f[1] = pf.fr * spa + pf.ft * cpa;
   if (!jac) return WHIRL_OK;
+  if (dfda && absolute && a && ra > 0) {
+    const double fp[2] = {-pf.fr * spa - pf.ft * cpa, pf.fr * cpa - pf.ft * spa}, tp[2] = {-spa / ra, cpa / ra};
+    for (int i = 0; i < 2; i++)
+      for (int j = 0; j < 2; j++) dfda[2 * i + j] = fp[i] * tp[j];
+  }
   if (dfdv) {
     const double Mv[4] = {pf.dfr[1], pf.dfr[2], pf.dft[1], pf.dft[2]};
-    rotate(cph, sph, Mv, c, dfdv);
+    rotate2(cpa, spa, cph, sph, Mv, c, dfdv);
   }
   if (dfdd) {
     /* g/ε from the point shifted to ε = tiny near the centre (top comment) */
@@ -334,10 +363,12 @@ static whirl_status film_xy(const whirl_film_bearing *b, const double d[2], cons
       kj.eps = tiny;
       if ((s = film_eval(b, &kj, WHIRL_FILM_D_U | WHIRL_FILM_D_W, &pj, err))) return s;
     }
-    const double gr = -pj.ft + pj.dfr[1] * kj.w - pj.dfr[2] * kj.u;
-    const double gt = pj.fr + pj.dft[1] * kj.w - pj.dft[2] * kj.u;
+    /* the frame's own turn (-f_t, f_r) only when it follows the relative attitude */
+    const double turn = absolute ? 0.0 : 1.0;
+    const double gr = -turn * pj.ft + pj.dfr[1] * kj.w - pj.dfr[2] * kj.u;
+    const double gt = turn * pj.fr + pj.dft[1] * kj.w - pj.dft[2] * kj.u;
     const double Md[4] = {pf.dfr[0], gr / kj.eps, pf.dft[0], gt / kj.eps};
-    rotate(cph, sph, Md, c, dfdd);
+    rotate2(cpa, spa, cph, sph, Md, c, dfdd);
   }
   return WHIRL_OK;
 }
@@ -348,7 +379,16 @@ whirl_status whirl_film_force_xy(const whirl_film_bearing *b, const double d[2],
   whirl_status s = ready(b, err);
   if (s) return s;
   if (!d || !v || !f) return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "fluid film: NULL argument");
-  return film_xy(b, d, v, omega, f, dfdd, dfdv, err);
+  return film_xy(b, d, v, omega, NULL, f, dfdd, dfdv, NULL, err);
+}
+
+whirl_status whirl_film_force_xy_abs(const whirl_film_bearing *b, const double d[2], const double v[2],
+                                     double omega, const double a[2], double f[2], double dfdd[4],
+                                     double dfdv[4], double dfda[4], whirl_error *err) {
+  whirl_status s = ready(b, err);
+  if (s) return s;
+  if (!d || !v || !f) return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "fluid film: NULL argument");
+  return film_xy(b, d, v, omega, a ? a : d, f, dfdd, dfdv, dfda, err);
 }
 
 /* ---- static equilibrium and coefficients -------------------------------- */
@@ -418,7 +458,7 @@ whirl_status whirl_film_linearize(const whirl_film_bearing *b, const double d[2]
   if (s) return s;
   const double v[2] = {0.0, 0.0};
   double f[2], Jd[4], Jv[4];
-  if ((s = film_xy(b, d, v, omega, f, Jd, Jv, err))) return s;
+  if ((s = film_xy(b, d, v, omega, NULL, f, Jd, Jv, NULL, err))) return s;
   *k = (whirl_film_coefficients){-Jd[0], -Jd[1], -Jd[2], -Jd[3], -Jv[0], -Jv[1], -Jv[2], -Jv[3]};
   return WHIRL_OK;
 }
@@ -453,24 +493,29 @@ static void elem_relative(const film_element *p, const whirl_nl_point *x, double
 
 /* Scatter the 2 x 2 block J (row-major, ∂f_journal/∂(journal)) into the
  * nd x nd column-major element Jacobian: + on the journal-journal and
- * bearing-bearing blocks, - on the cross blocks. */
-static void elem_scatter(const double J[4], size_t n_nodes, double *out) {
+ * bearing-bearing blocks, - on the cross blocks.  Ja (NULL: none) is the
+ * extra dependence on the journal's own (absolute) position: added to the
+ * journal columns (with - on the bearing rows). */
+static void elem_scatter(const double J[4], const double *Ja, size_t n_nodes, double *out) {
   const size_t nd = 6 * n_nodes;
   memset(out, 0, nd * nd * sizeof *out);
   for (size_t bi = 0; bi < n_nodes; bi++)
     for (size_t bj = 0; bj < n_nodes; bj++) {
-      const double sign = bi == bj ? 1.0 : -1.0;
+      const double sign = bi == bj ? 1.0 : -1.0, rsign = bi == 0 ? 1.0 : -1.0;
       for (size_t i = 0; i < 2; i++)
-        for (size_t j = 0; j < 2; j++) out[(6 * bj + j) * nd + 6 * bi + i] = sign * J[2 * i + j];
+        for (size_t j = 0; j < 2; j++)
+          out[(6 * bj + j) * nd + 6 * bi + i] = sign * J[2 * i + j] + (Ja && bj == 0 ? rsign * Ja[2 * i + j] : 0.0);
     }
 }
 
 static whirl_status elem_force(const void *params, const whirl_nl_point *x, double *f, double *dfdq,
                                double *dfdqd, whirl_error *err) {
   const film_element *p = params;
-  double d[2], v[2], F[2], Jd[4], Jv[4];
+  double d[2], v[2], F[2], Jd[4], Jv[4], Ja[4];
   elem_relative(p, x, d, v);
-  whirl_status s = film_xy(&p->b, d, v, x->phid, F, dfdq ? Jd : NULL, dfdqd ? Jv : NULL, err);
+  const int absolute = p->b.model->attitude_absolute;
+  whirl_status s = film_xy(&p->b, d, v, x->phid, x->q, F, dfdq ? Jd : NULL, dfdqd ? Jv : NULL,
+                           dfdq && absolute ? Ja : NULL, err);
   if (s) return s;
   memset(f, 0, 6 * p->n_nodes * sizeof *f);
   f[0] = F[0];
@@ -479,8 +524,8 @@ static whirl_status elem_force(const void *params, const whirl_nl_point *x, doub
     f[6] = -F[0];
     f[7] = -F[1];
   }
-  if (dfdq) elem_scatter(Jd, p->n_nodes, dfdq);
-  if (dfdqd) elem_scatter(Jv, p->n_nodes, dfdqd);
+  if (dfdq) elem_scatter(Jd, absolute ? Ja : NULL, p->n_nodes, dfdq);
+  if (dfdqd) elem_scatter(Jv, NULL, p->n_nodes, dfdqd);
   return WHIRL_OK;
 }
 

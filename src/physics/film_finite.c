@@ -321,7 +321,7 @@ const whirl_film_model whirl_film_finite_type = {"finite",
                                                  (1u << WHIRL_FILM_PI_FILM) |
                                                      (1u << WHIRL_FILM_POSITIVE_PRESSURE) |
                                                      (1u << WHIRL_FILM_REYNOLDS),
-                                                 finite_eval};
+                                                 finite_eval, 0};
 
 /* ---- grid choice --------------------------------------------------------- */
 

@@ -54,12 +54,16 @@ struct whirl_film_model {
   const char *name;
   unsigned cavitations; /* bit (1 << whirl_film_cavitation) per supported film region */
   whirl_film_eval_fn eval;
+  int attitude_absolute; /* 1: the Cartesian force is projected with the attitude of the journal's
+                            ABSOLUTE position (seed 002's printed eq. 19) instead of the relative
+                            one; 0 for every consistent model */
 };
 
-/* The rows (film_short.c, film_long.c, film_finite.c). */
+/* The rows (film_short.c, film_long.c, film_finite.c, film_seed002_printed.c). */
 extern const whirl_film_model whirl_film_short_type;
 extern const whirl_film_model whirl_film_long_type;
 extern const whirl_film_model whirl_film_finite_type;
+extern const whirl_film_model whirl_film_seed002_printed_type; /* film_seed002_printed.c */
 
 /* ---- shared numerics (film_element.c) ---------------------------------- */
 

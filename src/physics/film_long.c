@@ -77,4 +77,4 @@ static whirl_status long_eval(const whirl_film_bearing *b, const whirl_film_kin 
 }
 
 const whirl_film_model whirl_film_long_type = {
-    "long", (1u << WHIRL_FILM_PI_FILM) | (1u << WHIRL_FILM_POSITIVE_PRESSURE), long_eval};
+    "long", (1u << WHIRL_FILM_PI_FILM) | (1u << WHIRL_FILM_POSITIVE_PRESSURE), long_eval, 0};

@@ -63,4 +63,4 @@ static whirl_status short_eval(const whirl_film_bearing *b, const whirl_film_kin
 }
 
 const whirl_film_model whirl_film_short_type = {
-    "short", (1u << WHIRL_FILM_PI_FILM) | (1u << WHIRL_FILM_POSITIVE_PRESSURE), short_eval};
+    "short", (1u << WHIRL_FILM_PI_FILM) | (1u << WHIRL_FILM_POSITIVE_PRESSURE), short_eval, 0};

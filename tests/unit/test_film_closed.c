@@ -374,6 +374,41 @@ static void test_closed_forms_of_the_note(void **st) {
     }
 }
 
+/* Seed 002's Cartesian long-bearing forces, derived here from its polar
+ * eq. 13 (corrected as ../shared/reference/seed-002-journal-sleeves.md says;
+ * the printed eq. 16 has an extra π, the wedge sign and the whirl sign
+ * reversed, no square root in the arctangent) in the paper's variables Y, Z,
+ * Ẏ, Ż, Δ, against quadrature of the long-bearing π-film pressure.  The
+ * printed variant itself is tested in test_film_seed002.c. */
+static void test_seed002_cartesian_vs_quadrature(void **st) {
+  (void)st;
+  const double phis[3] = {0.3, 2.0, -1.2};
+  for (size_t i = 0; i < N_EPS; i += 2)
+    for (size_t j = 0; j < N_MOTION; j++) {
+      const double phi = phis[(i + j) % 3], e = EPS[i] * C, D2 = C * C, e2 = e * e;
+      const double ed = MOTION[j][0] * OMEGA * C, pd = MOTION[j][1] * OMEGA; /* ė [m/s], φ' [rad/s] */
+      const double Y = e * cos(phi), Z = e * sin(phi);
+      const double Yd = ed * cos(phi) - e * pd * sin(phi), Zd = ed * sin(phi) + e * pd * cos(phi);
+      const double rad = Y * Yd + Z * Zd, wh = Yd * Z - Y * Zd;
+      const double Fa = 6 * PI * MU * pow(R, 3) * L_LONG * (OMEGA * e2 + 2 * wh) / ((2 * D2 + e2) * e * sqrt(D2 - e2));
+      const double Fb = -12 * MU * pow(R, 3) * L_LONG *
+                        (rad / (D2 * (D2 - e2)) + (OMEGA * e2 + 2 * wh) / ((2 * D2 + e2) * (D2 - e2)) +
+                         2 * rad / (e * pow(D2 - e2, 1.5)) * atan(sqrt((C + e) / (C - e))));
+      const state s = {EPS[i], MOTION[j][0] * OMEGA, pd, OMEGA};
+      double rr, rt;
+      long_reference(&s, 0, &rr, &rt);
+      assert_true(hypot(Fb - rr, Fa - rt) <= 1e-10 * hypot(rr, rt));
+      /* and the product's Cartesian force there */
+      whirl_film_bearing b = bearing(whirl_film_long, L_LONG, WHIRL_FILM_PI_FILM);
+      const double d[2] = {Y, Z}, v[2] = {Yd, Zd};
+      double f[2];
+      whirl_error err;
+      assert_int_equal(whirl_film_force_xy(&b, d, v, OMEGA, f, NULL, NULL, &err), WHIRL_OK);
+      const double fy = Fb * cos(phi) - Fa * sin(phi), fz = Fb * sin(phi) + Fa * cos(phi);
+      assert_true(hypot(f[0] - fy, f[1] - fz) <= 1e-12 * hypot(fy, fz));
+    }
+}
+
 static void test_short_static_load_and_equilibrium(void **st) {
   (void)st;
   whirl_film_bearing b = bearing(whirl_film_short, L_SHORT, WHIRL_FILM_PI_FILM);
@@ -432,6 +467,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {cmocka_unit_test(test_closed_forms_of_the_note),
                                      cmocka_unit_test(test_short_vs_quadrature),
                                      cmocka_unit_test(test_long_vs_quadrature),
+                                     cmocka_unit_test(test_seed002_cartesian_vs_quadrature),
                                      cmocka_unit_test(test_short_static_load_and_equilibrium),
                                      cmocka_unit_test(test_long_static_equilibrium)};
   return cmocka_run_group_tests(tests, NULL, NULL);
