@@ -241,6 +241,13 @@ whirl_status whirl_campbell_plot(const whirl_campbell *c, const whirl_campbell_v
                                  const whirl_campbell_plot_opts *po, const char *path,
                                  whirl_error *err);
 
+/* The same figure, not saved: *out is the caller's (whirl_plot_free), for
+ * embedding (whirl_plot_svg) or further annotation. */
+struct whirl_plot;
+whirl_status whirl_campbell_figure(const whirl_campbell *c, const whirl_campbell_view *v,
+                                   const whirl_campbell_plot_opts *po, struct whirl_plot **out,
+                                   whirl_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -212,6 +212,10 @@ whirl_status whirl_plot_legend(whirl_plot *p, int panel, whirl_plot_anchor corne
  * temporary and renamed, so a failure leaves no file.  Unknown extension:
  * WHIRL_EINVAL; unwritable path: WHIRL_EIO. */
 whirl_status whirl_plot_save(const whirl_plot *p, const char *path, whirl_error *err);
+/* The SVG document whirl_plot_save would write, into memory: *svg is a
+ * malloc'd NUL-terminated string of *len bytes (len may be NULL).  For
+ * embedding figures in other documents (the HTML report). */
+whirl_status whirl_plot_svg(const whirl_plot *p, char **svg, size_t *len, whirl_error *err);
 /* PNG with a chosen resolution, scale in [0.1, 20] pixels per pt; the image is
  * round(width * scale) x round(height * scale) pixels. */
 whirl_status whirl_plot_save_png(const whirl_plot *p, const char *path, double scale,

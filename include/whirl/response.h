@@ -350,6 +350,18 @@ whirl_status whirl_response_plot_polar(const whirl_response_report *rep, const c
 whirl_status whirl_response_plot_orbit(const whirl_response_report *rep, const char *path, whirl_error *err);
 whirl_status whirl_response_plot_shape(const whirl_response_report *rep, const char *path, whirl_error *err);
 
+/* The same figures, not saved: *out is the caller's (whirl_plot_free), for
+ * embedding (whirl_plot_svg). */
+typedef enum whirl_response_plot_kind {
+  WHIRL_RESPONSE_PLOT_BODE = 0,
+  WHIRL_RESPONSE_PLOT_POLAR,
+  WHIRL_RESPONSE_PLOT_ORBIT,
+  WHIRL_RESPONSE_PLOT_SHAPE
+} whirl_response_plot_kind;
+struct whirl_plot;
+whirl_status whirl_response_figure(const whirl_response_report *rep, whirl_response_plot_kind kind,
+                                   struct whirl_plot **out, whirl_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -124,20 +124,37 @@ static void spread_labels(branch_label *l, size_t n, double gap, double ymax) {
     if (l[i].y > l[i + 1].y - gap) l[i].y = l[i + 1].y - gap;
 }
 
-static whirl_status finish(whirl_plot *p, whirl_status s, const char *path, whirl_error *err) {
+/* Hand the figure over (out) or free it; the status of the build. */
+static whirl_status finish(whirl_plot *p, whirl_status s, whirl_plot **out, whirl_error *err) {
   if (!p) return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "out of memory creating a plot");
-  if (!s) s = whirl_plot_save(p, path, err);
-  else whirl_error_set(err, s, NULL, 0, 0, "could not build the Campbell plot for %s (%s)", path,
-                       whirl_status_string(s));
-  whirl_plot_free(p);
-  return s;
+  if (s) {
+    whirl_error_set(err, s, NULL, 0, 0, "could not build the Campbell plot (%s)", whirl_status_string(s));
+    whirl_plot_free(p);
+    return s;
+  }
+  *out = p;
+  return WHIRL_OK;
 }
 
 whirl_status whirl_campbell_plot(const whirl_campbell *c, const whirl_campbell_view *v,
                                  const whirl_campbell_plot_opts *po, const char *path,
                                  whirl_error *err) {
   whirl_error_clear(err);
-  if (!c || !path || c->n_speeds == 0)
+  if (!path) return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "campbell plot: no file name");
+  whirl_plot *p = NULL;
+  whirl_status s = whirl_campbell_figure(c, v, po, &p, err);
+  if (s) return s;
+  s = whirl_plot_save(p, path, err);
+  whirl_plot_free(p);
+  return s;
+}
+
+whirl_status whirl_campbell_figure(const whirl_campbell *c, const whirl_campbell_view *v,
+                                   const whirl_campbell_plot_opts *po, whirl_plot **fig,
+                                   whirl_error *err) {
+  whirl_error_clear(err);
+  if (fig) *fig = NULL;
+  if (!c || !fig || c->n_speeds == 0)
     return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "campbell plot: nothing to plot");
   whirl_campbell_plot_opts def = {0};
   if (!po) po = &def;
@@ -323,5 +340,5 @@ out:
   free(buf.x);
   free(buf.y);
   free(buf.z);
-  return finish(p, s, path, err);
+  return finish(p, s, fig, err);
 }

@@ -1594,6 +1594,47 @@ static whirl_status save_vector(const whirl_plot *p, const char *path, int pdf, 
   return whirl_atomic_commit(&f, err);
 }
 
+whirl_status whirl_plot_svg(const whirl_plot *p, char **svg, size_t *len, whirl_error *err) {
+  if (!svg) return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "whirl_plot_svg: no output pointer");
+  *svg = NULL;
+  if (len) *len = 0;
+  if (!p) return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "whirl_plot_svg: no figure");
+  membuf mb = {NULL, 0, 0};
+  cairo_surface_t *surf = cairo_svg_surface_create_for_stream(write_mem, &mb, p->width, p->height);
+  cairo_svg_surface_restrict_to_version(surf, CAIRO_SVG_VERSION_1_1);
+  cairo_svg_surface_set_document_unit(surf, CAIRO_SVG_UNIT_PT);
+  cairo_status_t cst = cairo_surface_status(surf);
+  if (cst != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(surf);
+    free(mb.d);
+    return cairo_failure(cst, "<memory>", err);
+  }
+  cairo_t *cr = cairo_create(surf);
+  whirl_status s = render(p, cr, 1);
+  cairo_destroy(cr);
+  cairo_surface_finish(surf);
+  cst = cairo_surface_status(surf);
+  cairo_surface_destroy(surf);
+  /* the same renumbering as the file writer, through a memory stream */
+  char *text = NULL;
+  size_t n = 0;
+  if (!s && cst == CAIRO_STATUS_SUCCESS) {
+    FILE *ms = open_memstream(&text, &n);
+    int ok = ms && write_svg_renumbered(ms, &mb);
+    if (ms && fclose(ms) != 0) ok = 0;
+    if (!ok) cst = CAIRO_STATUS_NO_MEMORY;
+  }
+  free(mb.d);
+  if (s || cst != CAIRO_STATUS_SUCCESS) {
+    free(text);
+    if (s) return whirl_error_set(err, s, NULL, 0, 0, "cannot draw plot: %s", whirl_status_string(s));
+    return cairo_failure(cst, "<memory>", err);
+  }
+  *svg = text;
+  if (len) *len = n;
+  return WHIRL_OK;
+}
+
 #define PNG_MAX_SIDE 32767
 #define PNG_MAX_PIXELS 100000000.0 /* 400 MB of ARGB */
 

@@ -32,17 +32,21 @@ static void node_name(const whirl_system *sys, size_t node, char *buf, size_t n)
   else snprintf(buf, n, "node %ld", sys->node_label[node]);
 }
 
-/* Save and free; status of the save (or of the first failed call). */
-static whirl_status finish(whirl_plot *p, whirl_status s, const char *path, whirl_error *err) {
+/* Hand the figure over (out) or free it; the status of the build. */
+static whirl_status finish(whirl_plot *p, whirl_status s, whirl_plot **out, whirl_error *err) {
   if (!p) return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "out of memory creating a plot");
-  if (!s) s = whirl_plot_save(p, path, err);
-  else whirl_error_set(err, s, NULL, 0, 0, "could not build the plot for %s (%s)", path, whirl_status_string(s));
-  whirl_plot_free(p);
-  return s;
+  if (s) {
+    whirl_error_set(err, s, NULL, 0, 0, "could not build the plot (%s)", whirl_status_string(s));
+    whirl_plot_free(p);
+    return s;
+  }
+  *out = p;
+  return WHIRL_OK;
 }
 
-static whirl_status check_report(const whirl_response_report *rep, const char *path, whirl_error *err) {
-  if (!rep || !rep->sys || !rep->resp || !path)
+static whirl_status check_report(const whirl_response_report *rep, whirl_plot **out, whirl_error *err) {
+  if (out) *out = NULL;
+  if (!rep || !rep->sys || !rep->resp || !out)
     return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "nothing to plot");
   return WHIRL_OK;
 }
@@ -62,8 +66,8 @@ static size_t phase_line(const double *x, const double *ph, size_t n, double *ox
   return m;
 }
 
-whirl_status whirl_response_plot_bode(const whirl_response_report *rep, const char *path, whirl_error *err) {
-  whirl_status s = check_report(rep, path, err);
+static whirl_status figure_bode(const whirl_response_report *rep, whirl_plot **out, whirl_error *err) {
+  whirl_status s = check_report(rep, out, err);
   if (s) return s;
   const whirl_response *r = rep->resp;
   size_t ns = r->n_speeds;
@@ -154,11 +158,11 @@ out:
   free(ph);
   free(px);
   free(py);
-  return finish(p, s, path, err);
+  return finish(p, s, out, err);
 }
 
-whirl_status whirl_response_plot_polar(const whirl_response_report *rep, const char *path, whirl_error *err) {
-  whirl_status s = check_report(rep, path, err);
+static whirl_status figure_polar(const whirl_response_report *rep, whirl_plot **out, whirl_error *err) {
+  whirl_status s = check_report(rep, out, err);
   if (s) return s;
   const whirl_response *r = rep->resp;
   size_t ns = r->n_speeds;
@@ -209,7 +213,7 @@ whirl_status whirl_response_plot_polar(const whirl_response_report *rep, const c
 out:
   free(re);
   free(im);
-  return finish(p, s, path, err);
+  return finish(p, s, out, err);
 }
 
 /* x, y of probe pr at the orbit speed: from the deflected shape when it was
@@ -236,8 +240,8 @@ static size_t nearest_speed(const whirl_response *r, double w) {
 
 #define ORBIT_POINTS 241
 
-whirl_status whirl_response_plot_orbit(const whirl_response_report *rep, const char *path, whirl_error *err) {
-  whirl_status s = check_report(rep, path, err);
+static whirl_status figure_orbit(const whirl_response_report *rep, whirl_plot **out, whirl_error *err) {
+  whirl_status s = check_report(rep, out, err);
   if (s) return s;
   const whirl_response *r = rep->resp;
   size_t k = nearest_speed(r, rep->orbit_speed);
@@ -253,7 +257,7 @@ whirl_status whirl_response_plot_orbit(const whirl_response_report *rep, const c
   len_unit u = pick_unit(amax);
   /* wider than tall: the legend (with the semi-axes) goes to the right of the square plot area */
   whirl_plot *p = whirl_plot_new(FIG_W + 240.0, FIG_W, 1);
-  if (!p) return finish(NULL, WHIRL_ENOMEM, path, err);
+  if (!p) return finish(NULL, WHIRL_ENOMEM, out, err);
   char title[128], xl[32], yl[32];
   snprintf(title, sizeof title, "Orbits at %.0f rpm (filled dot: spin angle 0, open dot: 30° later)",
            speed / WHIRL_RPM_TO_RAD_S);
@@ -290,11 +294,11 @@ whirl_status whirl_response_plot_orbit(const whirl_response_report *rep, const c
     if (!s) s = whirl_plot_line(p, 0, ox + ORBIT_POINTS / 12, oy + ORBIT_POINTS / 12, 1, &dot);
   }
   if (!s) s = whirl_plot_legend(p, 0, WHIRL_PLOT_OUTSIDE);
-  return finish(p, s, path, err);
+  return finish(p, s, out, err);
 }
 
-whirl_status whirl_response_plot_shape(const whirl_response_report *rep, const char *path, whirl_error *err) {
-  whirl_status s = check_report(rep, path, err);
+static whirl_status figure_shape(const whirl_response_report *rep, whirl_plot **out, whirl_error *err) {
+  whirl_status s = check_report(rep, out, err);
   if (s) return s;
   if (!rep->shape_q || !rep->loads)
     return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "no deflected shape to plot (use --shape-at)");
@@ -383,5 +387,41 @@ out:
   free(mnr);
   free(mom);
   free(shr);
-  return finish(p, s, path, err);
+  return finish(p, s, out, err);
+}
+
+/* ---- figures and files ---- */
+
+typedef whirl_status (*figure_fn)(const whirl_response_report *, whirl_plot **, whirl_error *);
+static const figure_fn figures[] = {figure_bode, figure_polar, figure_orbit, figure_shape};
+
+whirl_status whirl_response_figure(const whirl_response_report *rep, whirl_response_plot_kind kind,
+                                   whirl_plot **out, whirl_error *err) {
+  if ((unsigned)kind >= sizeof figures / sizeof figures[0])
+    return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "unknown response plot kind %d", (int)kind);
+  return figures[kind](rep, out, err);
+}
+
+static whirl_status save_figure(const whirl_response_report *rep, whirl_response_plot_kind kind, const char *path,
+                                whirl_error *err) {
+  if (!path) return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "nothing to plot");
+  whirl_plot *p = NULL;
+  whirl_status s = whirl_response_figure(rep, kind, &p, err);
+  if (s) return s;
+  s = whirl_plot_save(p, path, err);
+  whirl_plot_free(p);
+  return s;
+}
+
+whirl_status whirl_response_plot_bode(const whirl_response_report *rep, const char *path, whirl_error *err) {
+  return save_figure(rep, WHIRL_RESPONSE_PLOT_BODE, path, err);
+}
+whirl_status whirl_response_plot_polar(const whirl_response_report *rep, const char *path, whirl_error *err) {
+  return save_figure(rep, WHIRL_RESPONSE_PLOT_POLAR, path, err);
+}
+whirl_status whirl_response_plot_orbit(const whirl_response_report *rep, const char *path, whirl_error *err) {
+  return save_figure(rep, WHIRL_RESPONSE_PLOT_ORBIT, path, err);
+}
+whirl_status whirl_response_plot_shape(const whirl_response_report *rep, const char *path, whirl_error *err) {
+  return save_figure(rep, WHIRL_RESPONSE_PLOT_SHAPE, path, err);
 }
