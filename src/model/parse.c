@@ -29,6 +29,7 @@
 #include <yaml.h>
 
 #include "model/parse_impl.h"
+#include "whirl/units.h"
 
 #define WHIRL_MAX_DEPTH 64           /* nested lists/mappings; the format needs 4 */
 #define WHIRL_MAX_EVENTS 10000000u   /* YAML events per file (about 2 per scalar) */
@@ -94,6 +95,9 @@ typedef struct reader {
   size_t map_cap[WHIRL_SEC_COUNT]; /* allocated entries of map.pos[s] */
   whirl_node_key *node_table;      /* sorted by id, built after `nodes:` */
   whirl_material_key *mat_table;   /* sorted by name, built after `materials:` */
+  size_t *slaves;                  /* the rigid link being read: its slave indexes */
+  size_t slaves_cap;
+  size_t slave_pos_cap;            /* allocated entries of map.slave_pos */
 } reader;
 
 static whirl_status fail_at(reader *r, whirl_status code, int line, int col, const char *fmt, ...)
@@ -695,6 +699,16 @@ typedef union record {
     char magnetisation[WHIRL_NAME_MAX]; /* "same" or "alternating" */
     char ring_model[WHIRL_NAME_MAX];    /* "circular" or "square" */
   } magnet;
+  struct journal_rec {
+    whirl_journal_bearing jb;
+    char model[WHIRL_NAME_MAX];      /* short | long | finite | seed002_printed */
+    char cavitation[WHIRL_NAME_MAX]; /* pi_film | positive_pressure | reynolds */
+  } journal;
+  whirl_rigid_link link; /* slaves point into the reader's buffer until added */
+  whirl_magnetic_control magctl;
+  whirl_harmonic_load harmonic;
+  whirl_base_motion base;
+  whirl_operating operating;
 } record;
 
 #define MAT(f) offsetof(material_rec, f)
@@ -766,6 +780,60 @@ static const field magnet_fields[] = {
     MAG("tol", F_NUMBER, TOL, mb.tol, false),
 };
 #undef MAG
+#define JB(key, kind, S, f, req) {key, kind, WHIRL_JB_##S, offsetof(struct journal_rec, f), req}
+static const field journal_fields[] = {
+    JB("node", F_NODE, NODE, jb.node, true),
+    JB("to", F_NODE_TO, TO, jb.to, false),
+    JB("model", F_NAME, MODEL, model, true),
+    JB("diameter", F_NUMBER, DIAMETER, jb.D, true),     /* [m] */
+    JB("length", F_NUMBER, LENGTH, jb.L, true),         /* [m] */
+    JB("clearance", F_NUMBER, CLEARANCE, jb.c, true),   /* radial [m] */
+    JB("viscosity", F_NUMBER, VISCOSITY, jb.mu, true),  /* dynamic [Pa s] */
+    JB("cavitation", F_NAME, CAVITATION, cavitation, false),
+    JB("eps_max", F_NUMBER, EPS_MAX, jb.eps_max, false),
+    JB("n_theta", F_INT, N_THETA, jb.n_theta, false),
+    JB("n_axial", F_INT, N_AXIAL, jb.n_axial, false),
+    JB("tol", F_NUMBER, TOL, jb.tol, false),
+    JB("feed_at_max_film", F_BOOL, FEED, jb.feed_at_max_film, false),
+};
+#undef JB
+static const field rigid_fields[] = {
+    {"master", F_NODE, WHIRL_RL_MASTER, offsetof(whirl_rigid_link, master), true},
+    {"slaves", F_NODE_LIST, WHIRL_RL_SLAVES, offsetof(whirl_rigid_link, slaves), true},
+};
+#define MC(f, S) {#f, F_NUMBER, WHIRL_MC_##S, offsetof(whirl_magnetic_control, f), false}
+static const field magctl_fields[] = {
+    {"node", F_NODE, WHIRL_MC_NODE, offsetof(whirl_magnetic_control, node), true},
+    {"to", F_NODE_TO, WHIRL_MC_TO, offsetof(whirl_magnetic_control, to), false},
+    MC(kp, KP), MC(kd, KD), MC(x0, X0), MC(y0, Y0), MC(eta, ETA),
+    MC(kz, KZ), MC(beta, BETA), MC(sigma, SIGMA), MC(n, N),
+};
+#undef MC
+#define HL(key, S, f) {key, F_NUMBER, WHIRL_HL_##S, offsetof(whirl_harmonic_load, f), false}
+static const field harmonic_fields[] = {
+    {"node", F_NODE, WHIRL_HL_NODE, offsetof(whirl_harmonic_load, node), true},
+    HL("fx", FX, f[0]), HL("fy", FY, f[1]), HL("fz", FZ, f[2]),
+    HL("mx", MX, mom[0]), HL("my", MY, mom[1]), HL("mz", MZ, mom[2]),
+    {"freq", F_NUMBER, WHIRL_HL_FREQ, offsetof(whirl_harmonic_load, freq), true}, /* [rad/s] */
+    HL("phase", PHASE, phase),
+};
+#undef HL
+#define BASE(key, S, f) {key, F_NUMBER, S, offsetof(whirl_base_motion, f), false}
+static const field base_fields[] = {
+    BASE("x", WHIRL_BASE_AMP + 0, amp[0]), BASE("y", WHIRL_BASE_AMP + 1, amp[1]),
+    BASE("z", WHIRL_BASE_AMP + 2, amp[2]), BASE("tx", WHIRL_BASE_AMP + 3, amp[3]),
+    BASE("ty", WHIRL_BASE_AMP + 4, amp[4]), BASE("tz", WHIRL_BASE_AMP + 5, amp[5]),
+    BASE("phase_x", WHIRL_BASE_PHASE + 0, phase[0]), BASE("phase_y", WHIRL_BASE_PHASE + 1, phase[1]),
+    BASE("phase_z", WHIRL_BASE_PHASE + 2, phase[2]), BASE("phase_tx", WHIRL_BASE_PHASE + 3, phase[3]),
+    BASE("phase_ty", WHIRL_BASE_PHASE + 4, phase[4]), BASE("phase_tz", WHIRL_BASE_PHASE + 5, phase[5]),
+    {"freq", F_NUMBER, WHIRL_BASE_FREQ, offsetof(whirl_base_motion, freq), true}, /* [rad/s] */
+};
+#undef BASE
+static const field operating_fields[] = {
+    {"speed", F_SPEED, WHIRL_OP_SPEED, offsetof(whirl_operating, speed), false},
+    {"speed_min", F_SPEED, WHIRL_OP_SPEED_MIN, offsetof(whirl_operating, speed_min), false},
+    {"speed_max", F_SPEED, WHIRL_OP_SPEED_MAX, offsetof(whirl_operating, speed_max), false},
+};
 
 struct section;
 typedef whirl_status (*finish_fn)(reader *r, const ynode *map, record *rec, whirl_srcpos *slots);
@@ -784,6 +852,10 @@ typedef struct section {
 static whirl_status finish_material(reader *r, const ynode *map, record *rec, whirl_srcpos *slots);
 static whirl_status finish_rod(reader *r, const ynode *map, record *rec, whirl_srcpos *slots);
 static whirl_status finish_magnet(reader *r, const ynode *map, record *rec, whirl_srcpos *slots);
+static whirl_status finish_journal(reader *r, const ynode *map, record *rec, whirl_srcpos *slots);
+static whirl_status finish_magctl(reader *r, const ynode *map, record *rec, whirl_srcpos *slots);
+static whirl_status finish_base(reader *r, const ynode *map, record *rec, whirl_srcpos *slots);
+static whirl_status finish_operating(reader *r, const ynode *map, record *rec, whirl_srcpos *slots);
 
 #define NFIELDS(a) (sizeof(a) / sizeof((a)[0]))
 static const section sections[] = {
@@ -799,16 +871,33 @@ static const section sections[] = {
     {WHIRL_SEC_LOAD, "loads", "load", load_fields, NFIELDS(load_fields), offsetof(whirl_load, pos), NULL, false},
     {WHIRL_SEC_MAGNET, "magnet_bearings", "magnet bearing", magnet_fields, NFIELDS(magnet_fields),
      offsetof(struct magnet_rec, mb.pos), finish_magnet, false},
+    {WHIRL_SEC_JOURNAL, "journal_bearings", "journal bearing", journal_fields, NFIELDS(journal_fields),
+     offsetof(struct journal_rec, jb.pos), finish_journal, false},
+    {WHIRL_SEC_RIGID, "rigid_links", "rigid link", rigid_fields, NFIELDS(rigid_fields),
+     offsetof(whirl_rigid_link, pos), NULL, false},
+    {WHIRL_SEC_MAGCTL, "magnetic_controls", "magnetic control", magctl_fields, NFIELDS(magctl_fields),
+     offsetof(whirl_magnetic_control, pos), finish_magctl, false},
+    {WHIRL_SEC_HARMONIC, "harmonic_loads", "harmonic load", harmonic_fields, NFIELDS(harmonic_fields),
+     offsetof(whirl_harmonic_load, pos), NULL, false},
+    {WHIRL_SEC_BASE, "base_motion", "base motion", base_fields, NFIELDS(base_fields),
+     offsetof(whirl_base_motion, pos), finish_base, true},
+    {WHIRL_SEC_OPERATING, "operating", "operating", operating_fields, NFIELDS(operating_fields),
+     offsetof(whirl_operating, pos), finish_operating, true},
 };
 #define N_SECTIONS NFIELDS(sections)
 #define MAX_FIELDS 32 /* keys per mapping (size of read_entry's keys[], vals[]) */
 #define MAX_SLOTS WHIRL_BRG_NSLOTS /* the most slots of any section */
-_Static_assert(NFIELDS(bearing_fields) <= MAX_FIELDS && NFIELDS(rod_fields) <= MAX_FIELDS,
+_Static_assert(NFIELDS(bearing_fields) <= MAX_FIELDS && NFIELDS(rod_fields) <= MAX_FIELDS &&
+                   NFIELDS(journal_fields) <= MAX_FIELDS && NFIELDS(base_fields) <= MAX_FIELDS,
                "read_entry's keys[] is too small");
 _Static_assert((int)WHIRL_ROD_NSLOTS <= (int)MAX_SLOTS && (int)WHIRL_LOAD_NSLOTS <= (int)MAX_SLOTS &&
                    (int)WHIRL_MAT_NSLOTS <= (int)MAX_SLOTS && (int)WHIRL_MASS_NSLOTS <= (int)MAX_SLOTS &&
-                   (int)WHIRL_MAG_NSLOTS <= (int)MAX_SLOTS,
+                   (int)WHIRL_MAG_NSLOTS <= (int)MAX_SLOTS && (int)WHIRL_JB_NSLOTS <= (int)MAX_SLOTS &&
+                   (int)WHIRL_MC_NSLOTS <= (int)MAX_SLOTS && (int)WHIRL_HL_NSLOTS <= (int)MAX_SLOTS &&
+                   (int)WHIRL_BASE_NSLOTS <= (int)MAX_SLOTS && (int)WHIRL_OP_NSLOTS <= (int)MAX_SLOTS,
                "read_entry's slots[] is too small");
+
+_Static_assert(N_SECTIONS == WHIRL_SEC_COUNT - WHIRL_SEC_MATERIAL, "one row of sections[] per whirl_section");
 
 /* Top-level keys other than the sections. */
 enum { TOP_WHIRL, TOP_TITLE, TOP_GRAVITY, TOP_FIRST_SECTION };
@@ -821,6 +910,7 @@ static const char *top_key(const void *set, size_t i) {
   return i < TOP_FIRST_SECTION ? keys[i] : sections[i - TOP_FIRST_SECTION].key;
 }
 static const char *field_key(const void *set, size_t i) { return ((const field *)set)[i].key; }
+static const char *word_at(const void *set, size_t i) { return ((const char *const *)set)[i]; }
 
 /* ====================================================================== */
 /* Stage 2: mappings                                                      */
@@ -979,9 +1069,64 @@ static whirl_status read_field(reader *r, const field *f, const char *what, cons
     memcpy(dst, k, sizeof k);
     return WHIRL_OK;
   }
-  case F_SPEED:
-  case F_BOOL:
-  case F_NODE_LIST: return FAIL(r, WHIRL_EINTERNAL, v, "%s: field kind not implemented", place_str(pb, sizeof pb, at));
+  case F_SPEED: {
+    /* A plain number is rad/s; text goes through the one speed parser. */
+    double x;
+    if (v->kind == Y_SCALAR && classify(r, v, &(int){0}, &(size_t){0}) == S_STRING) {
+      const char *s;
+      size_t len;
+      whirl_error perr;
+      if ((st = get_string(r, v, at, &s, &len)) != WHIRL_OK) return st;
+      if (whirl_parse_speed(s, &x, &perr) != WHIRL_OK)
+        return FAIL(r, WHIRL_EINVAL, v, "%s: %s", place_str(pb, sizeof pb, at), perr.message);
+      if (!isfinite(x))
+        return FAIL(r, WHIRL_EINVAL, v, "%s is out of range (too large for a double)", place_str(pb, sizeof pb, at));
+    } else if ((st = get_number(r, v, at, &x)) != WHIRL_OK) {
+      if (st == WHIRL_EPARSE) return type_error(r, v, at, "a speed (a number in rad/s, or e.g. 3000rpm)");
+      return st;
+    }
+    memcpy(dst, &x, sizeof x);
+    break;
+  }
+  case F_BOOL: {
+    int base;
+    size_t digits;
+    stype t = classify(r, v, &base, &digits);
+    int b;
+    if (t == S_BOOL) {
+      b = tolower((unsigned char)scalar_text(r, v)[0]) == 't';
+    } else if (t == S_INT || t == S_FLOAT) {
+      long x;
+      if ((st = get_integer(r, v, at, &x)) != WHIRL_OK) return st;
+      if (x != 0 && x != 1)
+        return FAIL(r, WHIRL_EINVAL, v, "%s must be true or false (or 1 or 0), got %ld", place_str(pb, sizeof pb, at), x);
+      b = (int)x;
+    } else {
+      return type_error(r, v, at, "true or false");
+    }
+    memcpy(dst, &b, sizeof b);
+    break;
+  }
+  case F_NODE_LIST: {
+    /* Node ids into the reader's buffer (the adder copies it), each
+     * position appended to the map's slave list. */
+    if (v->kind != Y_SEQ) return type_error(r, v, at, "a list of node ids");
+    if (v->len == 0) return FAIL(r, WHIRL_EINVAL, v, "%s is empty: list at least one node id", place_str(pb, sizeof pb, at));
+    if (!grow((void **)&r->slaves, &r->slaves_cap, v->len, sizeof *r->slaves) ||
+        !grow((void **)&r->map.slave_pos, &r->slave_pos_cap, r->map.n_slave_pos + v->len, sizeof(whirl_srcpos)))
+      return no_memory(r);
+    size_t j = 0;
+    for (uint32_t c = v->first; c != YNONE; c = r->doc.nodes[c].next, j++) {
+      const ynode *e = &r->doc.nodes[c];
+      if ((st = find_node(r, e, at, &r->slaves[j])) != WHIRL_OK) return st;
+      r->map.slave_pos[r->map.n_slave_pos + j] = (whirl_srcpos){e->line, e->col};
+    }
+    r->map.n_slave_pos += j;
+    whirl_rigid_link *link = &rec->link;
+    link->slaves = r->slaves;
+    link->n_slaves = j;
+    break;
+  }
   }
   if (st == WHIRL_OK) slots[f->slot] = here;
   return st;
@@ -1010,6 +1155,12 @@ static whirl_status add_record(reader *r, whirl_section sec, const record *rec) 
   case WHIRL_SEC_UNBALANCE: st = whirl_model_add_unbalance(m, &rec->unbalance, NULL); break;
   case WHIRL_SEC_LOAD: st = whirl_model_add_load(m, &rec->load, NULL); break;
   case WHIRL_SEC_MAGNET: st = whirl_model_add_magnet_bearing(m, &rec->magnet.mb, NULL); break;
+  case WHIRL_SEC_JOURNAL: st = whirl_model_add_journal_bearing(m, &rec->journal.jb, NULL); break;
+  case WHIRL_SEC_RIGID: st = whirl_model_add_rigid_link(m, &rec->link, NULL); break;
+  case WHIRL_SEC_MAGCTL: st = whirl_model_add_magnetic_control(m, &rec->magctl, NULL); break;
+  case WHIRL_SEC_HARMONIC: st = whirl_model_add_harmonic_load(m, &rec->harmonic, NULL); break;
+  case WHIRL_SEC_BASE: m->base_motion = rec->base, st = WHIRL_OK; break;
+  case WHIRL_SEC_OPERATING: m->operating = rec->operating, st = WHIRL_OK; break;
   case WHIRL_SEC_TOP:
   case WHIRL_SEC_COUNT: break;
   }
@@ -1022,6 +1173,12 @@ static void record_defaults(whirl_section sec, record *rec) {
   if (sec == WHIRL_SEC_ROD) rec->rod.divisions = 1;
   if (sec == WHIRL_SEC_BEARING) rec->bearing.to = WHIRL_GROUND;
   if (sec == WHIRL_SEC_MAGNET) rec->magnet.mb.to = WHIRL_GROUND;
+  if (sec == WHIRL_SEC_JOURNAL) rec->journal.jb.to = WHIRL_GROUND;
+  if (sec == WHIRL_SEC_MAGCTL) {
+    rec->magctl.to = WHIRL_GROUND;
+    rec->magctl.eta = 1.0; /* pure PD bearing: no hysteresis states */
+    rec->magctl.n = 1.0;
+  }
 }
 
 /* One mapping entry of a section: keys checked against the field table
@@ -1031,7 +1188,10 @@ static void record_defaults(whirl_section sec, record *rec) {
 static whirl_status read_entry(reader *r, const section *s, const ynode *map) {
   if (map->kind != Y_MAP) {
     char want[64];
-    snprintf(want, sizeof want, "a mapping (one %s)", s->what);
+    if (s->single)
+      snprintf(want, sizeof want, "a mapping (key: value)");
+    else
+      snprintf(want, sizeof want, "a mapping (one %s)", s->what);
     place at = {s->key, NULL};
     return type_error(r, map, at, want);
   }
@@ -1127,10 +1287,76 @@ static whirl_status finish_rod(reader *r, const ynode *map, record *rec, whirl_s
   return WHIRL_OK;
 }
 
+/* A keyword field: the index of `value` in words[0..n), or an error at
+ * the field listing the words (with a suggestion).  Absent: *out = 0, the
+ * first word being the default. */
+static whirl_status keyword(reader *r, const whirl_srcpos *slots, int slot, const char *key, const char *value,
+                            const char *const *words, size_t n, int *out) {
+  *out = 0;
+  if (slots[slot].line == 0) return WHIRL_OK;
+  for (size_t k = 0; k < n; k++)
+    if (strcmp(value, words[k]) == 0) {
+      *out = (int)k;
+      return WHIRL_OK;
+    }
+  char list[160] = "", sb[SHOWBUF], hint[64];
+  for (size_t k = 0; k < n; k++) {
+    size_t o = strlen(list);
+    snprintf(list + o, sizeof list - o, "%s'%s'", k == 0 ? "" : k + 1 == n ? " or " : ", ", words[k]);
+  }
+  return fail_at(r, WHIRL_EPARSE, slots[slot].line, slots[slot].col, "%s must be %s, not '%s'%s", key, list,
+                 show(sb, sizeof sb, value, strlen(value)),
+                 did_you_mean(hint, sizeof hint, suggest(value, strlen(value), words, n, word_at)));
+}
+
+/* Film model and region by name (the order of WHIRL_JOURNAL_* and
+ * WHIRL_CAV_*). */
+static whirl_status finish_journal(reader *r, const ynode *map, record *rec, whirl_srcpos *slots) {
+  (void)map;
+  static const char *const models[] = {"short", "long", "finite", "seed002_printed"};
+  static const char *const cavs[] = {"pi_film", "positive_pressure", "reynolds"};
+  struct journal_rec *jr = &rec->journal;
+  whirl_status st = keyword(r, slots, WHIRL_JB_MODEL, "model", jr->model, models, NFIELDS(models), &jr->jb.model);
+  if (st == WHIRL_OK)
+    st = keyword(r, slots, WHIRL_JB_CAVITATION, "cavitation", jr->cavitation, cavs, NFIELDS(cavs), &jr->jb.cavitation);
+  return st;
+}
+
+/* The Bouc-Wen part (eta < 1) has no meaningful default slope: kz must be
+ * written.  Checked here because only the reader knows what was written;
+ * an out-of-range eta is left to validate.c. */
+static whirl_status finish_magctl(reader *r, const ynode *map, record *rec, whirl_srcpos *slots) {
+  (void)map;
+  const whirl_magnetic_control *mc = &rec->magctl;
+  if (mc->eta >= 0.0 && mc->eta < 1.0 && slots[WHIRL_MC_KZ].line == 0)
+    return fail_at(r, WHIRL_EPARSE, slots[WHIRL_MC_ETA].line, slots[WHIRL_MC_ETA].col,
+                   "missing key 'kz' in magnetic control: eta = %g < 1 adds the Bouc-Wen hysteresis, "
+                   "whose initial slope kz [N/m] must be given", mc->eta);
+  return WHIRL_OK;
+}
+
+static whirl_status finish_base(reader *r, const ynode *map, record *rec, whirl_srcpos *slots) {
+  (void)r, (void)map, (void)slots;
+  rec->base.present = 1;
+  return WHIRL_OK;
+}
+
+/* A range needs its upper end; a lower end alone is a forgotten key. */
+static whirl_status finish_operating(reader *r, const ynode *map, record *rec, whirl_srcpos *slots) {
+  (void)map;
+  rec->operating.present = 1;
+  if (slots[WHIRL_OP_SPEED_MIN].line > 0 && slots[WHIRL_OP_SPEED_MAX].line == 0)
+    return fail_at(r, WHIRL_EPARSE, slots[WHIRL_OP_SPEED_MIN].line, slots[WHIRL_OP_SPEED_MIN].col,
+                   "'speed_min' in operating needs 'speed_max' (the operating speed range)");
+  return WHIRL_OK;
+}
+
 /* A section's list, entry by entry; then the lookup table it provides. */
 static whirl_status read_section(reader *r, const section *s, const ynode *list) {
   whirl_status st;
-  if (list) {
+  if (list && s->single) {
+    if ((st = read_entry(r, s, list)) != WHIRL_OK) return st;
+  } else if (list) {
     if (list->kind != Y_SEQ) {
       char want[64];
       snprintf(want, sizeof want, "a list of %s entries", s->what);
@@ -1206,6 +1432,8 @@ static void reader_free(reader *r) {
   for (int s = 0; s < WHIRL_SEC_COUNT; s++) free(r->map.pos[s]);
   free(r->node_table);
   free(r->mat_table);
+  free(r->slaves);
+  free(r->map.slave_pos);
 }
 
 whirl_status whirl_model_parse(const char *text, size_t len, const char *name, whirl_model **out,
@@ -1375,6 +1603,8 @@ typedef struct ptarget {
 /* The struct of a mapping section in the model, and its size. */
 static char *single_entry(const whirl_model *m, whirl_section sec, size_t *size) {
   switch (sec) {
+  case WHIRL_SEC_BASE: *size = sizeof m->base_motion; return (char *)&m->base_motion;
+  case WHIRL_SEC_OPERATING: *size = sizeof m->operating; return (char *)&m->operating;
   default: *size = 0; return NULL;
   }
 }

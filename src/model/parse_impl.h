@@ -24,6 +24,12 @@ typedef enum whirl_section {
   WHIRL_SEC_UNBALANCE,
   WHIRL_SEC_LOAD,
   WHIRL_SEC_MAGNET,
+  WHIRL_SEC_JOURNAL,   /* journal_bearings */
+  WHIRL_SEC_RIGID,     /* rigid_links */
+  WHIRL_SEC_MAGCTL,    /* magnetic_controls */
+  WHIRL_SEC_HARMONIC,  /* harmonic_loads */
+  WHIRL_SEC_BASE,      /* base_motion: a mapping, one entry when present */
+  WHIRL_SEC_OPERATING, /* operating: a mapping, one entry when present */
   WHIRL_SEC_COUNT
 } whirl_section;
 
@@ -95,6 +101,56 @@ enum {
   WHIRL_MAG_NSLOTS
 };
 
+enum {
+  WHIRL_JB_NODE,
+  WHIRL_JB_TO,
+  WHIRL_JB_MODEL,
+  WHIRL_JB_DIAMETER,
+  WHIRL_JB_LENGTH,
+  WHIRL_JB_CLEARANCE,
+  WHIRL_JB_VISCOSITY,
+  WHIRL_JB_CAVITATION,
+  WHIRL_JB_EPS_MAX,
+  WHIRL_JB_N_THETA,
+  WHIRL_JB_N_AXIAL,
+  WHIRL_JB_TOL,
+  WHIRL_JB_FEED,
+  WHIRL_JB_NSLOTS
+};
+/* A rigid link's slaves are a list of any length: WHIRL_RL_SLAVES is the
+ * list itself; each slave's position is in whirl_srcmap.slave_pos. */
+enum { WHIRL_RL_MASTER, WHIRL_RL_SLAVES, WHIRL_RL_NSLOTS };
+enum {
+  WHIRL_MC_NODE,
+  WHIRL_MC_TO,
+  WHIRL_MC_KP,
+  WHIRL_MC_KD,
+  WHIRL_MC_X0,
+  WHIRL_MC_Y0,
+  WHIRL_MC_ETA,
+  WHIRL_MC_KZ,
+  WHIRL_MC_BETA,
+  WHIRL_MC_SIGMA,
+  WHIRL_MC_N,
+  WHIRL_MC_NSLOTS
+};
+enum {
+  WHIRL_HL_NODE,
+  WHIRL_HL_FX,
+  WHIRL_HL_FY,
+  WHIRL_HL_FZ,
+  WHIRL_HL_MX,
+  WHIRL_HL_MY,
+  WHIRL_HL_MZ,
+  WHIRL_HL_FREQ,
+  WHIRL_HL_PHASE,
+  WHIRL_HL_NSLOTS
+};
+/* Amplitude of direction d at WHIRL_BASE_AMP + d, its phase at
+ * WHIRL_BASE_PHASE + d (d = x, y, z, θx, θy, θz). */
+enum { WHIRL_BASE_AMP = 0, WHIRL_BASE_PHASE = 6, WHIRL_BASE_FREQ = 12, WHIRL_BASE_NSLOTS };
+enum { WHIRL_OP_SPEED, WHIRL_OP_SPEED_MIN, WHIRL_OP_SPEED_MAX, WHIRL_OP_NSLOTS };
+
 /* Number of slots of each section (indexed by whirl_section). */
 extern const int whirl_section_nslots[WHIRL_SEC_COUNT];
 
@@ -103,6 +159,10 @@ extern const int whirl_section_nslots[WHIRL_SEC_COUNT];
 typedef struct whirl_srcmap {
   whirl_srcpos *pos[WHIRL_SEC_COUNT];
   size_t n_entries[WHIRL_SEC_COUNT];
+  /* Positions of the rigid links' slaves, all links' lists concatenated in
+   * link order (link i's start at the sum of n_slaves of links 0..i-1). */
+  whirl_srcpos *slave_pos;
+  size_t n_slave_pos;
 } whirl_srcmap;
 
 /* Position of a field, or `fallback` when the map (which may be NULL) has

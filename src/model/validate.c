@@ -6,8 +6,9 @@
  * used, which is line 0, and the message then carries no position.
  *
  * Checks run section by section in file-format order (version, gravity,
- * materials, nodes, rods, masses, bearings, unbalance, loads) and stop at the
- * first problem.  Numeric range rules are data (the tables below) applied by
+ * materials, nodes, rods, masses, bearings, unbalance, loads, magnet
+ * bearings, journal bearings, rigid links, magnetic controls, harmonic
+ * loads, base motion, operating) and stop at the first problem.  Numeric range rules are data (the tables below) applied by
  * one loop; only the rules that relate several fields are written out. */
 #include <math.h>
 #include <stdbool.h>
@@ -25,6 +26,8 @@
 const int whirl_section_nslots[WHIRL_SEC_COUNT] = {
     WHIRL_TOP_NSLOTS,  WHIRL_MAT_NSLOTS, WHIRL_NODE_NSLOTS, WHIRL_ROD_NSLOTS,
     WHIRL_MASS_NSLOTS, WHIRL_BRG_NSLOTS, WHIRL_UNB_NSLOTS,  WHIRL_LOAD_NSLOTS, WHIRL_MAG_NSLOTS,
+    WHIRL_JB_NSLOTS,   WHIRL_RL_NSLOTS,  WHIRL_MC_NSLOTS,   WHIRL_HL_NSLOTS,   WHIRL_BASE_NSLOTS,
+    WHIRL_OP_NSLOTS,
 };
 
 whirl_srcpos whirl_srcmap_get(const whirl_srcmap *map, whirl_section sec, size_t entry, int slot,
@@ -46,6 +49,7 @@ typedef struct check {
 
 static const char *const section_what[WHIRL_SEC_COUNT] = {
     "", "material", "node", "rod", "mass", "bearing", "unbalance", "load", "magnet bearing",
+    "journal bearing", "rigid link", "magnetic control", "harmonic load", "base_motion", "operating",
 };
 
 /* Record "<what> #<n>: <message>" (or just the message for the top level)
@@ -67,6 +71,8 @@ static whirl_status fail(const check *c, whirl_section sec, size_t entry, int sl
   const char *file = c->m->source ? c->m->source : "<memory>";
   if (sec == WHIRL_SEC_TOP)
     return whirl_error_set(c->err, WHIRL_EINVAL, file, at.line, at.col, "%s", msg);
+  if (sec == WHIRL_SEC_BASE || sec == WHIRL_SEC_OPERATING) /* one mapping: no entry number */
+    return whirl_error_set(c->err, WHIRL_EINVAL, file, at.line, at.col, "%s: %s", section_what[sec], msg);
   return whirl_error_set(c->err, WHIRL_EINVAL, file, at.line, at.col, "%s #%zu: %s",
                          section_what[sec], entry + 1, msg);
 }
@@ -97,6 +103,22 @@ const char *whirl_section_entries(const whirl_model *m, whirl_section sec, size_
   case WHIRL_SEC_MAGNET:
     *n = m->n_magnet_bearings, *size = sizeof *m->magnet_bearings;
     return (const char *)m->magnet_bearings;
+  case WHIRL_SEC_JOURNAL:
+    *n = m->n_journal_bearings, *size = sizeof *m->journal_bearings;
+    return (const char *)m->journal_bearings;
+  case WHIRL_SEC_RIGID: *n = m->n_rigid_links, *size = sizeof *m->rigid_links; return (const char *)m->rigid_links;
+  case WHIRL_SEC_MAGCTL:
+    *n = m->n_magnetic_controls, *size = sizeof *m->magnetic_controls;
+    return (const char *)m->magnetic_controls;
+  case WHIRL_SEC_HARMONIC:
+    *n = m->n_harmonic_loads, *size = sizeof *m->harmonic_loads;
+    return (const char *)m->harmonic_loads;
+  case WHIRL_SEC_BASE:
+    *n = m->base_motion.present ? 1 : 0, *size = sizeof m->base_motion;
+    return (const char *)&m->base_motion;
+  case WHIRL_SEC_OPERATING:
+    *n = m->operating.present ? 1 : 0, *size = sizeof m->operating;
+    return (const char *)&m->operating;
   case WHIRL_SEC_COUNT: break;
   }
   *n = 0, *size = 0;
@@ -109,6 +131,8 @@ static const size_t section_pos_offset[WHIRL_SEC_COUNT] = {
     offsetof(whirl_model, gravity_pos),   offsetof(whirl_material, pos), offsetof(whirl_node, pos),
     offsetof(whirl_rod, pos),             offsetof(whirl_mass, pos),     offsetof(whirl_bearing, pos),
     offsetof(whirl_unbalance, pos),       offsetof(whirl_load, pos),     offsetof(whirl_magnet_bearing, pos),
+    offsetof(whirl_journal_bearing, pos), offsetof(whirl_rigid_link, pos), offsetof(whirl_magnetic_control, pos),
+    offsetof(whirl_harmonic_load, pos),   offsetof(whirl_base_motion, pos), offsetof(whirl_operating, pos),
 };
 
 static whirl_srcpos entry_pos(const char *entry, whirl_section sec) {
@@ -123,7 +147,8 @@ typedef enum rule {
   RULE_FINITE,   /* any finite value */
   RULE_POSITIVE, /* finite, > 0 */
   RULE_NONNEG,   /* finite, >= 0 */
-  RULE_UNIT      /* finite, in [0, 1] */
+  RULE_UNIT,     /* finite, in [0, 1], 0 meaning "automatic" */
+  RULE_FRACTION  /* finite, in [0, 1] (a weight) */
 } rule;
 
 typedef struct num_rule {
@@ -184,6 +209,38 @@ static const num_rule num_rules[] = {
     MAG(SPACING, spacing, RULE_NONNEG, "m"),       MAG(BR, Br, RULE_POSITIVE, "T"),
     MAG(OFFSET, offset, RULE_FINITE, "m"),         MAG(TOL, tol, RULE_UNIT, ""),
 #undef MAG
+    /* Journal bearings: the film geometry and oil must be physical; the
+     * keyword, grid and eps_max rules are in check_journal. */
+#define JB(S, f, r, key, unit) {WHIRL_SEC_JOURNAL, WHIRL_JB_##S, offsetof(whirl_journal_bearing, f), r, key, unit}
+    JB(DIAMETER, D, RULE_POSITIVE, "diameter", "m"),    JB(LENGTH, L, RULE_POSITIVE, "length", "m"),
+    JB(CLEARANCE, c, RULE_POSITIVE, "clearance", "m"),  JB(VISCOSITY, mu, RULE_POSITIVE, "viscosity", "Pa s"),
+    JB(EPS_MAX, eps_max, RULE_FINITE, "eps_max", ""),   JB(TOL, tol, RULE_FINITE, "tol", ""),
+#undef JB
+    /* Magnetic controls: gains of either sign (a destabilising negative
+     * stiffness is a legitimate model); eta a weight; n in check_magctl. */
+#define MC(S, f, r, unit) {WHIRL_SEC_MAGCTL, WHIRL_MC_##S, offsetof(whirl_magnetic_control, f), r, #f, unit}
+    MC(KP, kp, RULE_FINITE, "N/m"),   MC(KD, kd, RULE_FINITE, "N s/m"),  MC(X0, x0, RULE_FINITE, "m"),
+    MC(Y0, y0, RULE_FINITE, "m"),     MC(ETA, eta, RULE_FRACTION, ""),   MC(KZ, kz, RULE_FINITE, "N/m"),
+    MC(BETA, beta, RULE_FINITE, ""),  MC(SIGMA, sigma, RULE_FINITE, ""), MC(N, n, RULE_FINITE, ""),
+#undef MC
+#define HL(S, f, r, key, unit) {WHIRL_SEC_HARMONIC, WHIRL_HL_##S, offsetof(whirl_harmonic_load, f), r, key, unit}
+    HL(FX, f, RULE_FINITE, "fx", "N"),   HL(FY, f[1], RULE_FINITE, "fy", "N"),   HL(FZ, f[2], RULE_FINITE, "fz", "N"),
+    HL(MX, mom, RULE_FINITE, "mx", "N m"), HL(MY, mom[1], RULE_FINITE, "my", "N m"),
+    HL(MZ, mom[2], RULE_FINITE, "mz", "N m"), HL(FREQ, freq, RULE_POSITIVE, "freq", "rad/s"),
+    HL(PHASE, phase, RULE_FINITE, "phase", "rad"),
+#undef HL
+#define BASE(k, f, key, unit) {WHIRL_SEC_BASE, k, offsetof(whirl_base_motion, f), RULE_FINITE, key, unit}
+    BASE(WHIRL_BASE_AMP + 0, amp[0], "x", "m"),      BASE(WHIRL_BASE_AMP + 1, amp[1], "y", "m"),
+    BASE(WHIRL_BASE_AMP + 2, amp[2], "z", "m"),      BASE(WHIRL_BASE_AMP + 3, amp[3], "tx", "rad"),
+    BASE(WHIRL_BASE_AMP + 4, amp[4], "ty", "rad"),   BASE(WHIRL_BASE_AMP + 5, amp[5], "tz", "rad"),
+    BASE(WHIRL_BASE_PHASE + 0, phase[0], "phase_x", "rad"),   BASE(WHIRL_BASE_PHASE + 1, phase[1], "phase_y", "rad"),
+    BASE(WHIRL_BASE_PHASE + 2, phase[2], "phase_z", "rad"),   BASE(WHIRL_BASE_PHASE + 3, phase[3], "phase_tx", "rad"),
+    BASE(WHIRL_BASE_PHASE + 4, phase[4], "phase_ty", "rad"),  BASE(WHIRL_BASE_PHASE + 5, phase[5], "phase_tz", "rad"),
+#undef BASE
+    {WHIRL_SEC_BASE, WHIRL_BASE_FREQ, offsetof(whirl_base_motion, freq), RULE_POSITIVE, "freq", "rad/s"},
+    {WHIRL_SEC_OPERATING, WHIRL_OP_SPEED, offsetof(whirl_operating, speed), RULE_NONNEG, "speed", "rad/s"},
+    {WHIRL_SEC_OPERATING, WHIRL_OP_SPEED_MIN, offsetof(whirl_operating, speed_min), RULE_NONNEG, "speed_min", "rad/s"},
+    {WHIRL_SEC_OPERATING, WHIRL_OP_SPEED_MAX, offsetof(whirl_operating, speed_max), RULE_NONNEG, "speed_max", "rad/s"},
 };
 #undef D1
 
@@ -203,6 +260,9 @@ static whirl_status check_number(const check *c, const num_rule *r, size_t i, co
   case RULE_UNIT:
     if (v >= 0 && v <= 1) return WHIRL_OK;
     return fail(c, r->sec, i, r->slot, entry_pos(entry, r->sec), "%s = %g must be in [0, 1] (0 = automatic)", r->name, v);
+  case RULE_FRACTION:
+    if (v >= 0 && v <= 1) return WHIRL_OK;
+    return fail(c, r->sec, i, r->slot, entry_pos(entry, r->sec), "%s = %g must be in [0, 1]", r->name, v);
   }
   return WHIRL_OK;
 }
@@ -233,6 +293,10 @@ static const node_ref node_refs[] = {
     {WHIRL_SEC_UNBALANCE, WHIRL_UNB_NODE, offsetof(whirl_unbalance, node)},
     {WHIRL_SEC_LOAD, WHIRL_LOAD_NODE, offsetof(whirl_load, node)},
     {WHIRL_SEC_MAGNET, WHIRL_MAG_NODE, offsetof(whirl_magnet_bearing, node)},
+    {WHIRL_SEC_JOURNAL, WHIRL_JB_NODE, offsetof(whirl_journal_bearing, node)},
+    {WHIRL_SEC_RIGID, WHIRL_RL_MASTER, offsetof(whirl_rigid_link, master)},
+    {WHIRL_SEC_MAGCTL, WHIRL_MC_NODE, offsetof(whirl_magnetic_control, node)},
+    {WHIRL_SEC_HARMONIC, WHIRL_HL_NODE, offsetof(whirl_harmonic_load, node)},
 };
 
 static whirl_status check_node_refs(const check *c, whirl_section sec, size_t i, const char *entry) {
@@ -328,6 +392,158 @@ static whirl_status check_magnet(const check *c, size_t i) {
                 "(|offset| = %g m < %g m, half the sum of the stack heights)",
                 fabs(mb->offset), 0.5 * (hr + hs));
   return WHIRL_OK;
+}
+
+/* Journal bearings: the rules of whirl_film_bearing_check
+ * (src/physics/film_element.c, include/whirl/fluid_film.h) at the
+ * offending key, so a model that validates can always be assembled. */
+#define WHIRL_JB_NTHETA_MAX 4096 /* whirl_film_finite_grid's limits */
+#define WHIRL_JB_NAXIAL_MAX 512
+static whirl_status check_journal(const check *c, size_t i) {
+  const whirl_journal_bearing *jb = &c->m->journal_bearings[i];
+  const whirl_section S = WHIRL_SEC_JOURNAL;
+  whirl_status st = check_to(c, S, i, WHIRL_JB_TO, jb->node, jb->to, jb->pos);
+  if (st) return st;
+  if (jb->model < WHIRL_JOURNAL_SHORT || jb->model > WHIRL_JOURNAL_SEED002_PRINTED)
+    return fail(c, S, i, WHIRL_JB_MODEL, jb->pos, "model %d is not a journal bearing model (0 to 3)", jb->model);
+  if (jb->cavitation < WHIRL_CAV_PI_FILM || jb->cavitation > WHIRL_CAV_REYNOLDS)
+    return fail(c, S, i, WHIRL_JB_CAVITATION, jb->pos, "cavitation %d is not a film region (0 to 2)", jb->cavitation);
+  if (!(jb->c < 0.5 * jb->D))
+    return fail(c, S, i, WHIRL_JB_CLEARANCE, jb->pos,
+                "clearance = %g m must be less than the journal radius diameter/2 = %g m (a radial clearance)",
+                jb->c, 0.5 * jb->D);
+  bool finite = jb->model == WHIRL_JOURNAL_FINITE;
+  if (jb->cavitation == WHIRL_CAV_REYNOLDS && !finite)
+    return fail(c, S, i, WHIRL_JB_CAVITATION, jb->pos,
+                "cavitation 'reynolds' (Swift-Stieber film rupture) needs model 'finite'");
+  if (!(jb->eps_max >= 0 && jb->eps_max < 1))
+    return fail(c, S, i, WHIRL_JB_EPS_MAX, jb->pos,
+                "eps_max = %g must be in (0, 1), or 0 for the default %g", jb->eps_max, 0.95);
+  if (jb->n_theta < 0 || (jb->n_theta > 0 && (jb->n_theta < 8 || jb->n_theta % 2 || jb->n_theta > WHIRL_JB_NTHETA_MAX)))
+    return fail(c, S, i, WHIRL_JB_N_THETA, jb->pos, "n_theta = %d must be 0 (from tol) or even in [8, %d]",
+                jb->n_theta, WHIRL_JB_NTHETA_MAX);
+  if (jb->n_axial < 0 || (jb->n_axial > 0 && (jb->n_axial < 2 || jb->n_axial % 2 || jb->n_axial > WHIRL_JB_NAXIAL_MAX)))
+    return fail(c, S, i, WHIRL_JB_N_AXIAL, jb->pos, "n_axial = %d must be 0 (from tol) or even in [2, %d]",
+                jb->n_axial, WHIRL_JB_NAXIAL_MAX);
+  /* Below 1e-8 the grid search cannot resolve the Richardson estimate;
+   * above 0.5 the "accuracy" is meaningless. */
+  if (!(jb->tol == 0 || (jb->tol >= 1e-8 && jb->tol <= 0.5)))
+    return fail(c, S, i, WHIRL_JB_TOL, jb->pos, "tol = %g must be 0 (default 1e-3) or in [1e-8, 0.5]", jb->tol);
+  if (jb->feed_at_max_film != 0 && jb->feed_at_max_film != 1)
+    return fail(c, S, i, WHIRL_JB_FEED, jb->pos, "feed_at_max_film = %d must be 0 or 1", jb->feed_at_max_film);
+  if (jb->feed_at_max_film && !finite)
+    return fail(c, S, i, WHIRL_JB_FEED, jb->pos, "feed_at_max_film (p = 0 on the line of maximum film) needs model 'finite'");
+  return WHIRL_OK;
+}
+
+static whirl_status check_magctl(const check *c, size_t i) {
+  const whirl_magnetic_control *mc = &c->m->magnetic_controls[i];
+  whirl_status st = check_to(c, WHIRL_SEC_MAGCTL, i, WHIRL_MC_TO, mc->node, mc->to, mc->pos);
+  if (st) return st;
+  /* |z|^(n-1) must stay bounded at z = 0 (seed 000 eq. 28 uses n >= 1). */
+  if (!(mc->n >= 1))
+    return fail(c, WHIRL_SEC_MAGCTL, i, WHIRL_MC_N, mc->pos, "Bouc-Wen exponent n = %g must be >= 1", mc->n);
+  return WHIRL_OK;
+}
+
+static whirl_status check_operating(const check *c) {
+  const whirl_operating *op = &c->m->operating;
+  if (op->speed_min > op->speed_max)
+    return fail(c, WHIRL_SEC_OPERATING, 0, WHIRL_OP_SPEED_MIN, op->pos,
+                "speed_min = %g rad/s must be <= speed_max = %g rad/s", op->speed_min, op->speed_max);
+  return WHIRL_OK;
+}
+
+/* Rigid links: every slave a valid node other than its master, no node a
+ * slave twice (in one link or two), and no chains (a slave that is itself
+ * a master): each slave's DOFs are eliminated onto one master exactly
+ * once.  O(nodes + slaves). */
+static whirl_srcpos slave_at(const check *c, size_t flat, whirl_srcpos fallback) {
+  if (c->map && c->map->slave_pos && flat < c->map->n_slave_pos && c->map->slave_pos[flat].line > 0)
+    return c->map->slave_pos[flat];
+  return fallback;
+}
+
+static whirl_status slave_fail(const check *c, size_t link, size_t flat, whirl_srcpos fallback, const char *fmt,
+                               ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 5, 6)))
+#endif
+    ;
+static whirl_status slave_fail(const check *c, size_t link, size_t flat, whirl_srcpos fallback, const char *fmt,
+                               ...) {
+  char msg[WHIRL_ERROR_MSG_MAX];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  whirl_srcpos at = slave_at(c, flat, fallback);
+  return whirl_error_set(c->err, WHIRL_EINVAL, c->m->source ? c->m->source : "<memory>", at.line, at.col,
+                         "rigid link #%zu: %s", link + 1, msg);
+}
+
+static whirl_status check_rigid_links(const check *c) {
+  const whirl_model *m = c->m;
+  if (m->n_rigid_links == 0) return WHIRL_OK;
+  /* owner[k]: 1 + flat index of node k's slave entry, 0 when not a slave */
+  size_t *owner = calloc(m->n_nodes, sizeof *owner);
+  size_t *owner_link = calloc(m->n_nodes, sizeof *owner_link);
+  whirl_status st = WHIRL_OK;
+  if (!owner || !owner_link) {
+    st = whirl_error_set(c->err, WHIRL_ENOMEM, NULL, 0, 0, "out of memory (rigid link check)");
+    goto done;
+  }
+  size_t flat = 0;
+  for (size_t i = 0; i < m->n_rigid_links && !st; i++) {
+    const whirl_rigid_link *l = &m->rigid_links[i];
+    if (l->n_slaves == 0 || !l->slaves) {
+      st = fail(c, WHIRL_SEC_RIGID, i, WHIRL_RL_SLAVES, l->pos, "no slaves: list at least one node id");
+      break;
+    }
+    for (size_t k = 0; k < l->n_slaves; k++, flat++) {
+      size_t s = l->slaves[k];
+      if (s >= m->n_nodes) {
+        st = slave_fail(c, i, flat, l->pos, "slave node index %zu is out of range (the model has %zu nodes)", s,
+                        m->n_nodes);
+        break;
+      }
+      if (s == l->master) {
+        st = slave_fail(c, i, flat, l->pos, "node %ld is the link's master and cannot also be its slave",
+                        m->nodes[s].id);
+        break;
+      }
+      if (owner[s]) {
+        char where[64] = "";
+        whirl_srcpos p = slave_at(c, owner[s] - 1, (whirl_srcpos){0, 0});
+        if (p.line > 0) snprintf(where, sizeof where, " (first at line %d, column %d)", p.line, p.col);
+        if (owner_link[s] == i)
+          st = slave_fail(c, i, flat, l->pos, "node %ld is listed twice in slaves%s", m->nodes[s].id, where);
+        else
+          st = slave_fail(c, i, flat, l->pos, "node %ld is already a slave of rigid link #%zu%s: a node moves with one master",
+                          m->nodes[s].id, owner_link[s] + 1, where);
+        break;
+      }
+      owner[s] = flat + 1;
+      owner_link[s] = i;
+    }
+  }
+  for (size_t i = 0; i < m->n_rigid_links && !st; i++) {
+    const whirl_rigid_link *l = &m->rigid_links[i];
+    size_t s = l->master;
+    if (s < m->n_nodes && owner[s]) {
+      char where[64] = "";
+      whirl_srcpos p = slave_at(c, owner[s] - 1, (whirl_srcpos){0, 0});
+      if (p.line > 0) snprintf(where, sizeof where, " (at line %d, column %d)", p.line, p.col);
+      st = fail(c, WHIRL_SEC_RIGID, i, WHIRL_RL_MASTER, l->pos,
+                "master node %ld is a slave of rigid link #%zu%s; links cannot be chained: "
+                "list this link's slaves in rigid link #%zu instead",
+                m->nodes[s].id, owner_link[s] + 1, where, owner_link[s] + 1);
+    }
+  }
+done:
+  free(owner);
+  free(owner_link);
+  return st;
 }
 
 /* ---- lookup tables ---------------------------------------------------- */
@@ -487,7 +703,12 @@ whirl_status whirl_model_check(const whirl_model *m, const whirl_srcmap *map, wh
       if (sec == WHIRL_SEC_ROD && (st = check_rod(&c, i)) != WHIRL_OK) return st;
       if (sec == WHIRL_SEC_BEARING && (st = check_bearing(&c, i)) != WHIRL_OK) return st;
       if (sec == WHIRL_SEC_MAGNET && (st = check_magnet(&c, i)) != WHIRL_OK) return st;
+      if (sec == WHIRL_SEC_JOURNAL && (st = check_journal(&c, i)) != WHIRL_OK) return st;
+      if (sec == WHIRL_SEC_MAGCTL && (st = check_magctl(&c, i)) != WHIRL_OK) return st;
+      if (sec == WHIRL_SEC_OPERATING && (st = check_operating(&c)) != WHIRL_OK) return st;
     }
+    /* after every link's master reference was checked */
+    if (sec == WHIRL_SEC_RIGID && (st = check_rigid_links(&c)) != WHIRL_OK) return st;
   }
   return WHIRL_OK;
 }
