@@ -1,0 +1,4 @@
+# expect: 4:30: base_motion: freq = -50 rad/s must be > 0
+whirl: 1
+nodes: [{id: 1, z: 0.0}, {id: 2, z: 0.2}, {id: 3, z: 0.4}]
+base_motion: {y: 1e-4, freq: -50}

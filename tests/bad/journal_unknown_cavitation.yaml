@@ -1,0 +1,5 @@
+# expect: 5:105: cavitation must be 'pi_film', 'positive_pressure' or 'reynolds', not 'gumbel'
+whirl: 1
+nodes: [{id: 1, z: 0.0}, {id: 2, z: 0.2}, {id: 3, z: 0.4}]
+journal_bearings:
+  - {node: 1, model: short, diameter: 0.05, length: 0.02, clearance: 5e-5, viscosity: 0.03, cavitation: gumbel}
