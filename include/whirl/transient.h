@@ -170,7 +170,7 @@ typedef struct whirl_transient_opts {
 
   /* initial state */
   const double *q_init;          /* n_full displacements; NULL: the static operating point
-                                    (whirl_static_solve_nonlinear at rest, with f_static) */
+                                    (whirl_static_solve_nonlinear_at speed0, with f_static) */
   const double *q_offset;        /* n_full added to it (an initial lateral offset); NULL: none */
   const double *qd_init;         /* n_full initial velocities; NULL: at rest */
   const double *s_init;          /* whirl_system_nl_n_states(sys) initial states; NULL: zeros */

@@ -90,7 +90,11 @@ int cli_load_system(const char *path, whirl_model **model, whirl_system **sys) {
   return WHIRL_EXIT_OK;
 }
 
-int cli_linearize(const char *path, whirl_system **sys, double **q0, int quiet) {
+double cli_operating_speed(const whirl_model *model) {
+  return model && model->operating.present ? model->operating.speed : 0.0;
+}
+
+int cli_linearize(const char *path, whirl_system **sys, double speed, double **q0, int quiet) {
   if (q0) *q0 = NULL;
   if ((*sys)->n_nl == 0) return WHIRL_EXIT_OK;
   whirl_error err;
@@ -98,16 +102,18 @@ int cli_linearize(const char *path, whirl_system **sys, double **q0, int quiet) 
   whirl_static_result *op = NULL;
   whirl_system *lin = NULL;
   int iterations = 0;
-  if (whirl_static_solve_nonlinear(*sys, NULL, &op, &iterations, &err) != WHIRL_OK ||
-      whirl_system_linearize(*sys, op->q, 0.0, &lin, &err) != WHIRL_OK) {
+  if (whirl_static_solve_nonlinear_at(*sys, NULL, speed, &op, &iterations, &err) != WHIRL_OK ||
+      whirl_system_linearize(*sys, op->q, speed, &lin, &err) != WHIRL_OK) {
     if (!err.file[0]) snprintf(err.file, sizeof err.file, "%s", path);
     cli_report(&err);
     whirl_static_result_free(op);
     return WHIRL_EXIT_FAIL;
   }
   if (!quiet)
-    fprintf(stderr, "whirl: %zu nonlinear element%s linearised at the static operating point (%d Newton iteration%s)\n",
-            (*sys)->n_nl, (*sys)->n_nl == 1 ? "" : "s", iterations, iterations == 1 ? "" : "s");
+    fprintf(stderr, "whirl: %zu nonlinear element%s linearised at the static operating point%s%.6g%s (%d Newton "
+                    "iteration%s)\n",
+            (*sys)->n_nl, (*sys)->n_nl == 1 ? "" : "s", speed != 0.0 ? " at " : "", speed != 0.0 ? speed : 0.0,
+            speed != 0.0 ? " rad/s" : "", iterations, iterations == 1 ? "" : "s");
   whirl_system_free(*sys);
   *sys = lin;
   if (q0) {

@@ -47,12 +47,16 @@ const char *cli_get(const cli_command *cmd, const cli_args *args, const char *na
 void cli_report(const whirl_error *err);
 /* Load, validate and assemble MODEL; on failure reports and returns NULLs. */
 int cli_load_system(const char *path, whirl_model **model, whirl_system **sys);
-/* When the system has nonlinear elements (magnet stacks, ...), replace it by
- * its linearisation at the static operating point (gravity and static loads,
- * whirl_static_solve_nonlinear), saying so on stderr unless `quiet`; the
- * operating point goes to *q0 (n_full, malloc'd) when q0 is non-NULL.  For
- * the linear analyses: modal, Campbell, unbalance. */
-int cli_linearize(const char *path, whirl_system **sys, double **q0, int quiet);
+/* When the system has nonlinear elements (magnet stacks, oil films, ...),
+ * replace it by its linearisation at the static operating point at spin
+ * speed `speed` [rad/s] (gravity and static loads,
+ * whirl_static_solve_nonlinear_at: an oil film carries load only when the
+ * journal spins), saying so on stderr unless `quiet`; the operating point
+ * goes to *q0 (n_full, malloc'd) when q0 is non-NULL.  For the linear
+ * analyses: modal, Campbell, unbalance. */
+int cli_linearize(const char *path, whirl_system **sys, double speed, double **q0, int quiet);
+/* The model's nominal spin speed (operating.speed) [rad/s], 0 when not given. */
+double cli_operating_speed(const whirl_model *model);
 /* Write `text` to `path` atomically (creating parent directories), or to
  * stdout when path is NULL or "-". */
 int cli_emit(const char *path, const char *text);

@@ -258,7 +258,7 @@ done_args:
   if ((rc = cli_load_system(path, &model, &sys))) goto done;
   /* magnet stacks and other nonlinear elements: linearised at the static
    * operating point, as for `whirl modal` */
-  if ((rc = cli_linearize(path, &sys, NULL, cli_get(cmd, args, "quiet") != NULL))) goto done;
+  if ((rc = cli_linearize(path, &sys, cli_operating_speed(model), NULL, cli_get(cmd, args, "quiet") != NULL))) goto done;
   progress_ctx pc = {cli_show_progress(cmd, args), 0};
   o.speeds = speeds;
   o.n_speeds = n_speeds;

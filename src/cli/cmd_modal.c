@@ -10,7 +10,7 @@
 #include "whirl/units.h"
 
 static const cli_option modal_options[] = {
-    {"speed", 1, "spin speed with unit: 3000rpm, 314rad/s, 50Hz (default 0rpm)"},
+    {"speed", 1, "spin speed with unit: 3000rpm, 314rad/s, 50Hz (default: the model's operating speed, else 0rpm)"},
     {"modes", 1, "number of lowest modes to report, any type (default 10)"},
     {"method", 1, "eigensolver: auto (default), dense (LAPACK) or sparse (ARPACK shift-invert)"},
     {"json", 0, "print the results as JSON on stdout instead of a table"},
@@ -79,7 +79,9 @@ static int run_modal(const cli_command *cmd, const cli_args *args) {
   whirl_system *sys;
   int rc = cli_load_system(path, &model, &sys);
   if (rc) return rc;
-  if ((rc = cli_linearize(path, &sys, NULL, cli_get(cmd, args, "quiet") != NULL))) {
+  /* default speed: the model's operating speed (the speed its oil films are linearised at) */
+  if (!cli_get(cmd, args, "speed")) opts.speed = cli_operating_speed(model);
+  if ((rc = cli_linearize(path, &sys, opts.speed, NULL, cli_get(cmd, args, "quiet") != NULL))) {
     whirl_system_free(sys);
     whirl_model_free(model);
     return rc;

@@ -23,7 +23,7 @@
 static const cli_option transient_options[] = {
     {"t-end", 1, "end time with unit, e.g. 300s or 250ms; required"},
     {"dt-out", 1, "output interval (default: the smaller of 1ms and t-end/1000)"},
-    {"speed0", 1, "initial spin speed, e.g. 314rad/s, 3000rpm, 50Hz (default 0)"},
+    {"speed0", 1, "initial spin speed, e.g. 314rad/s, 3000rpm, 50Hz (default: the model's operating speed, else 0)"},
     {"torque", 1,
      "spin torques, comma-separated terms summed: const:T [N m], viscous:C [N m s/rad], "
      "speed-table:FILE or time-table:FILE (CSV x,T; add :cubic for monotone cubic); resisting "
@@ -522,6 +522,8 @@ static int run_transient(const cli_command *cmd, const cli_args *args) {
     fprintf(stderr, "whirl transient: --speed0: %s\n", err.message);
     return WHIRL_EXIT_USAGE;
   }
+  const int have_speed0 = v != NULL;
+  const double cli_speed0 = o.speed0;
   if (cli_get(cmd, args, "constant-speed")) o.spin = WHIRL_SPIN_PRESCRIBED;
   o.linearize = cli_get(cmd, args, "linear") != NULL;
   if ((v = cli_get(cmd, args, "method"))) {
@@ -571,6 +573,7 @@ static int run_transient(const cli_command *cmd, const cli_args *args) {
   whirl_system *sys = NULL;
   whirl_trajectory *tr = NULL;
   whirl_spectrogram *sg = NULL;
+  whirl_transient_model_loads *mloads = NULL;
   size_t *probes = NULL, n_probes = 0;
   double *off = NULL;
   if ((rc = cli_load_system(path, &model, &sys))) goto done;
@@ -586,8 +589,15 @@ static int run_transient(const cli_command *cmd, const cli_args *args) {
   o.q_offset = off;
   o.probes = probes;
   o.n_probes = n_probes;
-  o.unbalances = model->unbalances;
-  o.n_unbalances = model->n_unbalances;
+  /* the model's unbalances, harmonic loads, base motion and operating speed;
+   * the command line overrides the speed */
+  if (whirl_transient_opts_from_model(model, sys, &o, &mloads, &err) != WHIRL_OK) {
+    if (!err.file[0] && err.line > 0) snprintf(err.file, sizeof err.file, "%s", path);
+    cli_report(&err);
+    rc = WHIRL_EXIT_FAIL;
+    goto done;
+  }
+  if (have_speed0) o.speed0 = cli_speed0;
   progress_ctx pc = {cli_show_progress(cmd, args), -1};
   o.progress = progress;
   o.progress_ctx = &pc;
@@ -627,6 +637,7 @@ static int run_transient(const cli_command *cmd, const cli_args *args) {
     rc = TRANSIENT_EXIT_EVENT;
   }
 done:
+  whirl_transient_model_loads_free(mloads);
   whirl_spectrogram_free(sg);
   whirl_trajectory_free(tr);
   free(probes);
@@ -643,9 +654,10 @@ const cli_command cli_cmd_transient = {
     "[--constant-speed] [--offset NODE:x:5e-4] [--probe NODE,...] [--linear] [--method auto|dense|klu] "
     "[--rtol 1e-6] [--max-order N] [--rayleigh-beta 1us] [--out DIR] [--svg FILE] [--png FILE] [--quiet]",
     "time integration (IDA) with nonlinear elements, unbalance and spin torques: run-downs, run-ups",
-    "Integrates M q'' + (C + Ω G) q' + K q = f_static + f_nl + f_unbalance with the spin\n"
-    "angle and speed as states (Jp Ω' = drive - resisting torques, plus the unbalance\n"
-    "reaction), from the static operating point plus --offset, until --t-end.  An offset\n"
+    "Integrates M q'' + (C + Ω G) q' + K q = f_static + f_nl + f_unbalance + the model's\n"
+    "harmonic loads and base motion, with the spin angle and speed as states (Jp Ω' =\n"
+    "drive - resisting torques, plus the unbalance reaction), from the static operating\n"
+    "point at speed0 plus --offset, until --t-end.  An offset\n"
     "NODE:x:V starts the rotor as if pushed at NODE until it moved by V (the static\n"
     "deflection under a point load, so a flexible shaft starts smooth); all:x:V\n"
     "translates every node by V.  A free\n"

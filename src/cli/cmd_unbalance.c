@@ -263,7 +263,7 @@ done_args:
   size_t *probes = NULL, n_probes = 0;
   char *json = NULL, *csv = NULL;
   if ((rc = cli_load_system(path, &model, &sys))) goto done;
-  if ((rc = cli_linearize(path, &sys, NULL, cli_get(cmd, args, "quiet") != NULL))) goto done;
+  if ((rc = cli_linearize(path, &sys, cli_operating_speed(model), NULL, cli_get(cmd, args, "quiet") != NULL))) goto done;
   if (model->n_unbalances == 0) {
     fprintf(stderr, "whirl unbalance: %s has no unbalance (add an 'unbalance:' entry)\n", path);
     rc = WHIRL_EXIT_FAIL;

@@ -14,12 +14,12 @@
 #include "whirl/static.h"
 
 /* ||r||_2 of the residual f + f_nl(q) - K q on live DOFs; q in full numbering. */
-static whirl_status residual(const whirl_system *sys, const double *f, const double *q_full, double *ql,
-                             double *r, double *norm, whirl_error *err) {
+static whirl_status residual(const whirl_system *sys, const double *f, double speed, const double *q_full,
+                             double *ql, double *r, double *norm, whirl_error *err) {
   for (size_t k = 0; k < sys->n; k++) ql[k] = q_full[sys->full_of_live[k]];
   memcpy(r, f, sys->n * sizeof *r);
   whirl_csc_gemv(&sys->K, -1.0, ql, 1.0, r);
-  whirl_status s = whirl_system_nl_forces(sys, q_full, NULL, 0.0, r, NULL, NULL, err);
+  whirl_status s = whirl_system_nl_forces(sys, q_full, NULL, speed, r, NULL, NULL, err);
   if (s) return s;
   double acc = 0.0;
   for (size_t k = 0; k < sys->n; k++) acc += r[k] * r[k];
@@ -31,7 +31,13 @@ static whirl_status residual(const whirl_system *sys, const double *f, const dou
 
 whirl_status whirl_static_solve_nonlinear(const whirl_system *sys, const double *f, whirl_static_result **out,
                                           int *iterations, whirl_error *err) {
+  return whirl_static_solve_nonlinear_at(sys, f, 0.0, out, iterations, err);
+}
+
+whirl_status whirl_static_solve_nonlinear_at(const whirl_system *sys, const double *f, double speed,
+                                             whirl_static_result **out, int *iterations, whirl_error *err) {
   if (iterations) *iterations = 0;
+  if (!isfinite(speed)) return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "static operating point: non-finite speed");
   if (!sys || !out) return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "no system");
   *out = NULL;
   if (!f) f = sys->f_static;
@@ -43,7 +49,7 @@ whirl_status whirl_static_solve_nonlinear(const whirl_system *sys, const double 
   double *ql = calloc(sys->n + 1, sizeof *ql), *r = calloc(sys->n + 1, sizeof *r);
   if (!res || !q || !trial || !ql || !r) goto fail;
   double rnorm;
-  if ((s = residual(sys, f, q, ql, r, &rnorm, err))) goto fail;
+  if ((s = residual(sys, f, speed, q, ql, r, &rnorm, err))) goto fail;
   double fscale = 0.0; /* ||f||_2, the residual's scale as in whirl_static_solve */
   for (size_t k = 0; k < sys->n; k++) fscale += f[k] * f[k];
   fscale = sqrt(fscale);
@@ -52,15 +58,24 @@ whirl_status whirl_static_solve_nonlinear(const whirl_system *sys, const double 
     it++;
     whirl_system *tangent = NULL;
     whirl_static_result *step = NULL;
-    if ((s = whirl_system_linearize(sys, q, 0.0, &tangent, err))) goto fail;
+    if ((s = whirl_system_linearize(sys, q, speed, &tangent, err))) goto fail;
     s = whirl_static_solve(tangent, r, &step, err);
     whirl_system_free(tangent);
     if (s) goto fail;
-    /* Damped update: halve until the residual does not grow (at most 30 times). */
+    /* Damped update: halve until the residual does not grow (at most 30
+     * times).  A trial an element refuses (an oil film past contact, ε >= 1,
+     * after a full step from the centre) counts as a larger residual. */
     double lambda = 1.0, tnorm = INFINITY, dmax = 0.0, qmax = 0.0;
     for (int h = 0; h < 30; h++, lambda *= 0.5) {
       for (size_t i = 0; i < sys->n_full; i++) trial[i] = q[i] + lambda * step->q[i];
-      if ((s = residual(sys, f, trial, ql, r, &tnorm, err))) break;
+      s = residual(sys, f, speed, trial, ql, r, &tnorm, err);
+      if (s == WHIRL_EINVAL && h < 29) {
+        whirl_error_clear(err);
+        s = WHIRL_OK;
+        tnorm = INFINITY;
+        continue;
+      }
+      if (s) break;
       if (tnorm <= rnorm || tnorm < 1e-14 * fscale) break;
     }
     for (size_t i = 0; i < sys->n_full; i++) {

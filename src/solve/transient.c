@@ -644,7 +644,8 @@ static whirl_status operating_point(const whirl_system *sys, const whirl_transie
     return WHIRL_OK;
   }
   whirl_static_result *st = NULL;
-  whirl_status s = whirl_static_solve_nonlinear(sys, NULL, &st, NULL, err);
+  /* at the initial speed: an oil film carries its load only when spinning */
+  whirl_status s = whirl_static_solve_nonlinear_at(sys, NULL, o->speed0, &st, NULL, err);
   if (s) {
     if (err) {
       char m[WHIRL_ERROR_MSG_MAX];
