@@ -222,6 +222,22 @@ static void test_rigid_rotor_one_bearing(void **state) {
     assert_true(e < 1e-10);
   }
   printf("  one bearing: %zu rigid modes (x-plane and y-plane pivots), %zu deflated\n", n_rigid, modes->stats.n_rigid);
+  /* mode shapes at the slaves are the rigid-body motion of the master:
+   * x_s = x_M + d θy_M, y_s = y_M - d θx_M, θ_s = θ_M (d = -a at A, b at B) */
+  double dev = 0.0;
+  for (size_t k = 0; k < modes->n_modes; k++) {
+    const double complex *u = modes->shape + k * modes->n_full;
+    const double d[2] = {-r.a, r.b};
+    const size_t sl[2] = {NA, NB};
+    for (int j = 0; j < 2; j++) {
+      const double complex *us = u + 6 * sl[j], *um = u + 6 * NM;
+      dev = fmax(dev, cabs(us[0] - (um[0] + d[j] * um[4])));
+      dev = fmax(dev, cabs(us[1] - (um[1] - d[j] * um[3])));
+      for (int q = 2; q < 6; q++) dev = fmax(dev, cabs(us[q] - um[q]));
+    }
+  }
+  printf("  mode shapes at the slaves: max deviation from the rigid-body motion %.2e (shapes normalised to 1)\n", dev);
+  assert_true(dev < 1e-14);
   assert_int_equal(n_lat, 2);
   assert_int_equal(n_rigid, 2);
   whirl_modes_free(modes);
