@@ -41,7 +41,8 @@ static int run_static(const cli_command *cmd, const cli_args *args) {
   char *json = NULL;
   const char *out_dir = cli_get(cmd, args, "out");
   int want_json = cli_get(cmd, args, "json") != NULL;
-  if (whirl_static_solve_nonlinear(sys, NULL, &res, NULL, &err) != WHIRL_OK ||
+  /* at the model's operating speed: an oil film carries the rotor only when spinning */
+  if (whirl_static_solve_nonlinear_at(sys, NULL, cli_operating_speed(model), &res, NULL, &err) != WHIRL_OK ||
       ((want_json || out_dir) && whirl_static_to_json(sys, res, &json, &err) != WHIRL_OK)) {
     if (!err.file[0]) snprintf(err.file, sizeof err.file, "%s", path);
     cli_report(&err);
