@@ -71,6 +71,13 @@ set_target_properties(whirl_cli PROPERTIES OUTPUT_NAME whirl)
 target_include_directories(whirl_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(whirl_cli PRIVATE WHIRL_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(whirl_cli PRIVATE whirl)
+# OpenMPI for `mpirun -n N whirl sweep` (src/cli/cmd_sweep.c); MPI is
+# initialised only under mpirun, so plain runs never touch it.
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  target_link_libraries(whirl_cli PRIVATE MPI::MPI_C)
+  target_compile_definitions(whirl_cli PRIVATE WHIRL_HAVE_MPI=1)
+endif()
 
 if(WHIRL_TESTS)
   enable_testing()

@@ -186,6 +186,14 @@ whirl_status whirl_sweep_check(const whirl_model *model, const whirl_sweep_opts 
 whirl_status whirl_sweep_run(const whirl_model *model, const whirl_sweep_opts *opts, whirl_sweep *sw,
                              whirl_error *err);
 
+/* The first run of grid point `index` (i + n1 j) as the sweep does it,
+ * returned whole (probe recorded with velocities) for phase portraits,
+ * Poincaré maps and spectra at chosen values; *t1 gets the start of the
+ * kept part [s], *excitation_freq ν [rad/s] (both may be NULL). */
+whirl_status whirl_sweep_point_trajectory(const whirl_model *model, const whirl_sweep_opts *opts, size_t index,
+                                          whirl_trajectory **tr, double *t1, double *excitation_freq,
+                                          whirl_error *err);
+
 /* Recount sw->stats' status counters over all points (after merging). */
 void whirl_sweep_count(whirl_sweep *sw);
 

@@ -21,7 +21,7 @@ typedef struct cli_option {
 
 /* Parsed command line: the positional arguments and each option's value
  * (NULL when absent; "" for flags that are present). */
-#define CLI_MAX_OPTIONS 16
+#define CLI_MAX_OPTIONS 24
 #define CLI_MAX_POSITIONAL 4
 typedef struct cli_args {
   const char *value[CLI_MAX_OPTIONS];
@@ -68,6 +68,7 @@ extern const cli_command cli_cmd_unbalance;
 extern const cli_command cli_cmd_balance;
 extern const cli_command cli_cmd_campbell;
 extern const cli_command cli_cmd_magnets;
+extern const cli_command cli_cmd_sweep;
 extern const cli_command cli_cmd_transient;
 
 #endif

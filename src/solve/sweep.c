@@ -488,6 +488,39 @@ whirl_status whirl_sweep_run(const whirl_model *model, const whirl_sweep_opts *o
   return WHIRL_OK;
 }
 
+whirl_status whirl_sweep_point_trajectory(const whirl_model *model, const whirl_sweep_opts *o, size_t index,
+                                          whirl_trajectory **tr, double *t1, double *excitation_freq,
+                                          whirl_error *err) {
+  *tr = NULL;
+  whirl_status s = whirl_sweep_check(model, o, err);
+  if (s) return s;
+  whirl_sweep *sw = NULL;
+  if ((s = whirl_sweep_new(o, &sw, err))) return s;
+  if (index >= sw->n1 * sw->n2) {
+    whirl_sweep_free(sw);
+    return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "sweep: point %zu out of range", index);
+  }
+  whirl_system *base = NULL;
+  if ((s = whirl_system_assemble(model, &base, err))) {
+    whirl_sweep_free(sw);
+    return s;
+  }
+  sweep_ctx c = {.model = model, .o = o, .sw = sw, .n_full = base->n_full};
+  int reassemble = !keeps_system(o->p1.path) || (o->p2.n && !keeps_system(o->p2.path));
+  if (!reassemble) c.shared = base;
+  point_setup ps;
+  s = point_setup_make(&c, &sw->pt[index], &ps, err);
+  if (!s) {
+    s = whirl_transient_solve(ps.sys, &ps.to, tr, err);
+    if (t1) *t1 = ps.t1;
+    if (excitation_freq) *excitation_freq = ps.nu;
+  }
+  point_setup_free(&ps);
+  whirl_system_free(base);
+  whirl_sweep_free(sw);
+  return s;
+}
+
 /* ---- one point as text (journal, MPI gather) ---------------------------------------- */
 
 static int append(char **buf, size_t *len, size_t *cap, const char *fmt, double v) {
