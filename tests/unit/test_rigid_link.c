@@ -667,6 +667,53 @@ static void test_invalid_links(void **state) {
   whirl_model_free(md);
 }
 
+/* The model file models/rigid_rotor.yaml (rigid_links section): the same
+ * coupled rotor, so the same closed-form frequencies; its slaves are the
+ * file's nodes 2 and 3. */
+static void test_model_file(void **state) {
+  (void)state;
+  char path[1024];
+  snprintf(path, sizeof path, "%s/models/rigid_rotor.yaml", WHIRL_SOURCE_DIR);
+  whirl_model *md = NULL;
+  whirl_error err;
+  whirl_error_clear(&err);
+  whirl_status s = whirl_model_load(path, &md, &err);
+  if (s) fprintf(stderr, "%s:%d:%d: %s\n", err.file, err.line, err.col, err.message);
+  assert_int_equal(s, WHIRL_OK);
+  assert_int_equal(md->n_rigid_links, 1);
+  assert_int_equal(md->rigid_links[0].n_slaves, 2);
+  whirl_system *sys = assemble(md);
+  assert_non_null(sys);
+  assert_int_equal(sys->n, 6);
+  double w[8], ref[2];
+  closed_form_2dof(&COUPLED, ref); /* the file's numbers, as in the header comment */
+  assert_int_equal(lateral_freqs(sys, 0.0, w, NULL, 8), 4);
+  for (size_t k = 0; k < 4; k++) {
+    double e = fabs(w[k] - ref[k / 2]) / ref[k / 2];
+    printf("  models/rigid_rotor.yaml: %.9g rad/s, closed form %.9g, rel err %.2e\n", w[k], ref[k / 2], e);
+    assert_true(e < 1e-10);
+  }
+  whirl_system_free(sys);
+  whirl_model_free(md);
+
+  /* an invalid link in a file is refused with its position (by validation,
+   * or by the assembly if it slipped past) */
+  const char *bad = "whirl: 1\nnodes:\n  - {id: 1, z: 0.0}\n  - {id: 2, z: 0.1}\nmasses:\n  - {node: 1, m: 1.0}\n"
+                    "rigid_links:\n  - {master: 1, slaves: [2, 1]}\n";
+  whirl_error_clear(&err);
+  md = NULL;
+  s = whirl_model_parse(bad, strlen(bad), "bad.yaml", &md, &err);
+  if (s == WHIRL_OK) {
+    whirl_system *sb = NULL;
+    s = whirl_system_assemble(md, &sb, &err);
+    whirl_system_free(sb);
+  }
+  printf("  own master in a file: %s:%d:%d: %s\n", err.file, err.line, err.col, err.message);
+  assert_int_equal(s, WHIRL_EINVAL);
+  assert_int_equal(err.line, 8);
+  whirl_model_free(md);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_rigid_rotor_coupled_frequencies),
@@ -680,6 +727,7 @@ int main(void) {
       cmocka_unit_test(test_unbalance_at_slave),
       cmocka_unit_test(test_transient_unbalance_at_slave),
       cmocka_unit_test(test_invalid_links),
+      cmocka_unit_test(test_model_file),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
