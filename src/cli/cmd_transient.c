@@ -10,6 +10,8 @@
 
 #include "cli/cli_impl.h"
 #include "whirl/io.h"
+#include "whirl/magnet_table.h"
+#include "whirl/nl_elements.h"
 #include "whirl/spectrum.h"
 #include "whirl/transient.h"
 #include "whirl/units.h"
@@ -43,10 +45,70 @@ static const cli_option transient_options[] = {
     {"out", 1, "directory for transient.csv, summary.json, spectrogram.csv (and transient.mat for large runs)"},
     {"svg", 1, "write the envelope plot to FILE.svg, and FILE_orbit, FILE_speed, FILE_spectrogram, FILE_waterfall"},
     {"png", 1, "the same plots as PNG"},
+    {"magnet-table", 1,
+     "magnet-stack forces from a precomputed table over the working envelope (r up to the radial gap, "
+     "axial offset +-0.25 mm): TOL = its error bound relative to each force component's largest value "
+     "(default 1e-6), or off (direct evaluation, ~1000 x slower); outside the envelope the stack is evaluated "
+     "directly; not used with --linear"},
     {"quiet", 0, "no progress output"},
     {NULL, 0, NULL}};
 
 /* ---- argument parsing -------------------------------------------------------- */
+
+/* --magnet-table: "off" -> 0, else the tolerance (default when absent). */
+static int parse_magnet_table(const char *v, double *tol) {
+  *tol = WHIRL_MAGNET_TABLE_DEFAULT_TOL;
+  if (!v) return 0;
+  if (strcmp(v, "off") == 0) {
+    *tol = 0.0;
+    return 0;
+  }
+  char *end = NULL;
+  errno = 0;
+  double x = strtod(v, &end);
+  if (end == v || *end || errno || !(x >= 1e-9 && x <= 0.1)) {
+    fprintf(stderr, "whirl transient: --magnet-table: expected off or a tolerance in [1e-9, 0.1], got '%s'\n", v);
+    return -1;
+  }
+  *tol = x;
+  return 0;
+}
+
+/* Every magnet stack from its table (include/whirl/magnet_table.h); a stack
+ * whose table cannot be built (square rings, tolerance out of reach) stays
+ * direct, with a warning. */
+static void use_magnet_tables(whirl_system *sys, double tol, int quiet, const char *path) {
+  whirl_magnet_table_opts mo = whirl_magnet_table_opts_default();
+  mo.tol = tol;
+  for (size_t k = 0; k < sys->n_nl; k++) {
+    whirl_nl_element *e = &sys->nl[k];
+    if (e->type != &whirl_nl_magnet_stack) continue;
+    whirl_magnet_table_info in;
+    whirl_error err;
+    whirl_error_clear(&err);
+    if (whirl_nl_magnet_stack_set_table(e, &mo, &in, &err) != WHIRL_OK) {
+      fprintf(stderr, "whirl transient: %s:%d:%d: warning: magnet bearing evaluated directly (no table: %s)\n", path,
+              e->pos.line, e->pos.col, err.message);
+      continue;
+    }
+    if (!quiet)
+      fprintf(stderr,
+              "whirl transient: %s:%d:%d: magnet bearing from a %d x %d table, r <= %.4g mm, dz %.3g..%.3g mm: "
+              "error %.2g (F_r %.2g, F_z %.2g; stiffness %.2g) at the cell midpoints, bound %.1e\n",
+              path, e->pos.line, e->pos.col, in.n_r, in.n_z, 1e3 * in.r_max, 1e3 * in.z_min, 1e3 * in.z_max, in.err,
+              in.err_fr, in.err_fz, in.err_k, in.tol);
+  }
+}
+
+static void report_table_fallbacks(const whirl_system *sys, const char *path) {
+  for (size_t k = 0; k < sys->n_nl; k++) {
+    long n = whirl_nl_magnet_stack_table_fallbacks(&sys->nl[k]);
+    if (n > 0)
+      fprintf(stderr, "whirl transient: %s:%d:%d: note: %ld force evaluations outside the magnet table's envelope "
+                      "were made directly\n",
+              path, sys->nl[k].pos.line, sys->nl[k].pos.col, n);
+  }
+}
 
 /* "300s", "250ms", "20us" -> seconds; a bare number is refused like a bare speed. */
 static int parse_time(const char *text, double *sec) {
@@ -559,6 +621,8 @@ static int run_transient(const cli_command *cmd, const cli_args *args) {
       return WHIRL_EXIT_USAGE;
     }
   }
+  double table_tol;
+  if (parse_magnet_table(cli_get(cmd, args, "magnet-table"), &table_tol)) return WHIRL_EXIT_USAGE;
   const char *out = cli_get(cmd, args, "out");
   torque_set ts = {0};
   int rc = WHIRL_EXIT_OK;
@@ -577,6 +641,7 @@ static int run_transient(const cli_command *cmd, const cli_args *args) {
   size_t *probes = NULL, n_probes = 0;
   double *off = NULL;
   if ((rc = cli_load_system(path, &model, &sys))) goto done;
+  if (table_tol > 0.0 && !o.linearize) use_magnet_tables(sys, table_tol, cli_get(cmd, args, "quiet") != NULL, path);
   off = calloc(sys->n_full, sizeof *off);
   if (!off) {
     rc = WHIRL_EXIT_FAIL;
@@ -628,6 +693,7 @@ static int run_transient(const cli_command *cmd, const cli_args *args) {
   if ((v = cli_get(cmd, args, "svg")) && (rc = write_plots(tr, sg, v))) goto done;
   if ((v = cli_get(cmd, args, "png")) && (rc = write_plots(tr, sg, v))) goto done;
   print_summary(path, tr, t_from, tr->stats.seconds);
+  report_table_fallbacks(sys, path);
   if (tr->event.kind == WHIRL_EVENT_ELEMENT) {
     char pos[64] = "";
     if (tr->event.pos.line > 0) snprintf(pos, sizeof pos, "%s:%d:%d: ", path, tr->event.pos.line, tr->event.pos.col);
@@ -652,7 +718,8 @@ const cli_command cli_cmd_transient = {
     "transient",
     "MODEL --t-end 300s [--dt-out 1ms] [--speed0 314rad/s] [--torque const:0.001,viscous:6e-5] "
     "[--constant-speed] [--offset NODE:x:5e-4] [--probe NODE,...] [--linear] [--method auto|dense|klu] "
-    "[--rtol 1e-6] [--max-order N] [--rayleigh-beta 1us] [--out DIR] [--svg FILE] [--png FILE] [--quiet]",
+    "[--rtol 1e-6] [--max-order N] [--rayleigh-beta 1us] [--magnet-table 1e-6|off] [--out DIR] [--svg FILE] "
+    "[--png FILE] [--quiet]",
     "time integration (IDA) with nonlinear elements, unbalance and spin torques: run-downs, run-ups",
     "Integrates M q'' + (C + Ω G) q' + K q = f_static + f_nl + f_unbalance + the model's\n"
     "harmonic loads and base motion, with the spin angle and speed as states (Jp Ω' =\n"
@@ -663,9 +730,10 @@ const cli_command cli_cmd_transient = {
     "translates every node by V.  A free\n"
     "spin-down stops when the speed reaches 0.  --linear integrates the model with its\n"
     "nonlinear elements linearised at the operating point and speed0 (same file, for\n"
-    "the linear vs nonlinear comparison).  --out DIR writes transient.csv (time, spin\n"
-    "angle, speed, the 6 DOFs of each probe node, SI units, columns named n<id>_x [m]),\n"
-    "summary.json (event, solver statistics, per probe the largest radial vibration\n"
+    "the linear vs nonlinear comparison).  Magnet stacks take their force from a\n"
+    "table over the working envelope (--magnet-table: error bound, or off).  --out\n"
+    "DIR writes transient.csv (time, spin angle, speed, the 6 DOFs of each probe\n"
+    "node, SI units, columns named n<id>_x [m]), summary.json (event, solver statistics, per probe the largest radial vibration\n"
     "after the first 10 % of the run, with its time and speed: the resonance passage of\n"
     "a run-down) and spectrogram.csv (x vibration of the first probe, Hann window, 0-pk\n"
     "amplitudes, with the mean speed per segment), and for runs of more than 2e6 values\n"
