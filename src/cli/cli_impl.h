@@ -70,5 +70,6 @@ extern const cli_command cli_cmd_campbell;
 extern const cli_command cli_cmd_magnets;
 extern const cli_command cli_cmd_sweep;
 extern const cli_command cli_cmd_transient;
+extern const cli_command cli_cmd_report;
 
 #endif

@@ -7,7 +7,7 @@
 
 static const cli_command *const commands[] = {&cli_cmd_check, &cli_cmd_modal, &cli_cmd_static, &cli_cmd_unbalance,
                                                &cli_cmd_campbell, &cli_cmd_magnets, &cli_cmd_balance,
-                                               &cli_cmd_transient,
+                                               &cli_cmd_transient, &cli_cmd_report,
                                                &cli_cmd_sweep};
 #define N_COMMANDS (sizeof commands / sizeof commands[0])
 

@@ -299,7 +299,7 @@ static void skipped(rbuf *b, const char *what, const char *why) {
 
 /* "%.4g" or "–" for non-finite values. */
 static void num(rbuf *b, const char *fmt, double v) {
-  if (isfinite(v)) rb_printf(b, fmt, v);
+  if (isfinite(v)) rb_printf(b, fmt, v + 0.0); /* + 0.0: no "-0" */
   else if (v == HUGE_VAL) rb_put(b, "&#x221e;");
   else rb_put(b, "&#x2013;");
 }
@@ -440,7 +440,8 @@ static void section_modes(rbuf *b, const whirl_report_input *in) {
             "<th class=\"l\">type</th></tr></thead><tbody>\n");
   for (size_t k = 0; k < md->n_modes; k++) {
     const whirl_mode *m = &md->mode[k];
-    rb_printf(b, "<tr><td>%zu</td><td>%.6g</td><td>%.6g</td><td>%.6g</td><td>", k, m->freq_hz, m->freq_hz * 60.0, m->wn);
+    rb_printf(b, "<tr><td>%zu</td><td>%.6g</td><td>%.6g</td><td>%.6g</td><td>", k, m->freq_hz + 0.0, m->freq_hz * 60.0 + 0.0,
+              m->wn + 0.0);
     num(b, "%.4g", m->zeta);
     rb_put(b, "</td><td>");
     num(b, "%.4g", m->logdec);

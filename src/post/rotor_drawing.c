@@ -124,6 +124,27 @@ whirl_status whirl_rotor_drawing_svg(const whirl_model *m, double width_px, char
                 x0, v.yc - ri0, x1, v.yc - ri1, x1, v.yc + ri1, x0, v.yc + ri0);
     }
   }
+  /* disks and point masses */
+  for (size_t i = 0; i < m->n_masses; i++) {
+    const whirl_mass *ms = &m->masses[i];
+    double x = X(&v, m->nodes[ms->node].z);
+    disk_geo g = disk_of(ms);
+    if (g.r > 0.0) {
+      double w = fmax(g.t * v.sa, MIN_THICK), h = g.r * v.sr;
+      rb_printf(&b,
+                "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"#5d8aa8\" fill-opacity=\"0.85\" "
+                "stroke=\"#1b3a57\" stroke-width=\"1\"><title>mass %zu: %.4g kg, Jp %.4g, Jt %.4g kg m^2</title></rect>\n",
+                x - 0.5 * w, v.yc - h, w, 2 * h, i + 1, ms->m, ms->Jp, ms->Jt);
+      rb_printf(&b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" fill=\"#1b3a57\">%.3g kg</text>\n", x,
+                v.yc - h - 6, ms->m);
+    } else {
+      rb_printf(&b,
+                "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"7\" fill=\"#1b3a57\"><title>point mass %zu: %.4g kg</title></circle>\n",
+                x, v.yc, i + 1, ms->m);
+      rb_printf(&b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" fill=\"#1b3a57\">%.3g kg</text>\n", x,
+                v.yc - 14, ms->m);
+    }
+  }
   /* magnet bearings: stator stack (outer) and rotor stack, above and below */
   for (size_t i = 0; i < m->n_magnet_bearings; i++) {
     const whirl_magnet_bearing *mb = &m->magnet_bearings[i];
@@ -161,27 +182,6 @@ whirl_status whirl_rotor_drawing_svg(const whirl_model *m, double width_px, char
                 x - 0.5 * w, side < 0 ? v.yc - c : v.yc + a, w, fmax(c - a, 2.0));
     rb_printf(&b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" fill=\"#7d6608\">JB%zu</text>\n", x,
               v.yc - c - 6, i + 1);
-  }
-  /* disks and point masses */
-  for (size_t i = 0; i < m->n_masses; i++) {
-    const whirl_mass *ms = &m->masses[i];
-    double x = X(&v, m->nodes[ms->node].z);
-    disk_geo g = disk_of(ms);
-    if (g.r > 0.0) {
-      double w = fmax(g.t * v.sa, MIN_THICK), h = g.r * v.sr;
-      rb_printf(&b,
-                "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"#5d8aa8\" fill-opacity=\"0.85\" "
-                "stroke=\"#1b3a57\" stroke-width=\"1\"><title>mass %zu: %.4g kg, Jp %.4g, Jt %.4g kg m^2</title></rect>\n",
-                x - 0.5 * w, v.yc - h, w, 2 * h, i + 1, ms->m, ms->Jp, ms->Jt);
-      rb_printf(&b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" fill=\"#1b3a57\">%.3g kg</text>\n", x,
-                v.yc - h - 6, ms->m);
-    } else {
-      rb_printf(&b,
-                "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"7\" fill=\"#1b3a57\"><title>point mass %zu: %.4g kg</title></circle>\n",
-                x, v.yc, i + 1, ms->m);
-      rb_printf(&b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" fill=\"#1b3a57\">%.3g kg</text>\n", x,
-                v.yc - 14, ms->m);
-    }
   }
   /* linear bearings: springs to ground under and over the shaft; node-to-node links as a dashed line */
   for (size_t i = 0; i < m->n_bearings; i++) {
