@@ -17,7 +17,10 @@
  * With --seed001 PATH (models/seed001_magnetic_rotor.yaml) the magnetic
  * rotor model file is integrated for --seconds (default 2) simulated
  * seconds, linear and nonlinear, pushed 5e-4 m in x at its hub (node 3),
- * with Rayleigh damping β = 1e-5 s for its shaft mesh's high modes.
+ * with Rayleigh damping β = 1e-5 s for its shaft mesh's high modes; then
+ * nonlinear again with the magnet stacks from their force tables
+ * (include/whirl/magnet_table.h, default bound 1e-6), printing the ratio
+ * direct / table of the run times and the difference of the peaks.
  *
  * Prints IDA statistics and run times; the target is < 30 s per 300 s. */
 #include <math.h>
@@ -25,7 +28,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "whirl/magnet_table.h"
 #include "whirl/model.h"
+#include "whirl/nl_elements.h"
 #include "whirl/nonlinear.h"
 #include "whirl/system.h"
 #include "whirl/transient.h"
@@ -132,7 +137,8 @@ static void print_run(const char *name, const whirl_trajectory *tr) {
          tr->event.kind ? tr->event.message : "");
 }
 
-static int run_pair(whirl_system *sys, whirl_transient_opts *o, const char *what) {
+static int run_pair(whirl_system *sys, whirl_transient_opts *o, const char *what, double *nl_seconds,
+                    double peak[3]) {
   whirl_trajectory *tr[2] = {NULL, NULL};
   whirl_error err;
   for (int lin = 1; lin >= 0; lin--) {
@@ -154,6 +160,12 @@ static int run_pair(whirl_system *sys, whirl_transient_opts *o, const char *what
          what, 0.1 * o->t_end, 1e3 * rp[1], tp[1], sp[1], 1e3 * rp[0], tp[0], sp[0]);
   printf("%s: run time nonlinear / linear = %.3f / %.3f s = %.2f (target < 30 s per 300 s simulated)\n", what,
          tr[0]->stats.seconds, tr[1]->stats.seconds, tr[0]->stats.seconds / tr[1]->stats.seconds);
+  if (nl_seconds) *nl_seconds = tr[0]->stats.seconds;
+  if (peak) {
+    peak[0] = tp[0];
+    peak[1] = sp[0];
+    peak[2] = rp[0];
+  }
   whirl_trajectory_free(tr[0]);
   whirl_trajectory_free(tr[1]);
   return 0;
@@ -192,7 +204,7 @@ int main(int argc, char **argv) {
     o.n_probes = 1;
     printf("bench_transient: 300 s spin-down of a rigid rotor (%zu live DOFs, m %.4g kg, Jp %.5g kg m^2)\n", sys->n,
            sys->total_mass, sys->total_Jp);
-    int rc = run_pair(sys, &o, "spin-down");
+    int rc = run_pair(sys, &o, "spin-down", NULL, NULL);
     free(off);
     whirl_system_free(sys);
     return rc;
@@ -223,7 +235,39 @@ int main(int argc, char **argv) {
   o.rayleigh_beta = 1e-5;
   printf("bench_transient: seed-001 model, %.3g s of the spin-down (%zu live DOFs, Rayleigh beta 1e-5 s)\n", seconds,
          sys->n);
-  int rc = run_pair(sys, &o, "seed001");
+  double t_direct = 0.0, pk_direct[3];
+  int rc = run_pair(sys, &o, "seed001", &t_direct, pk_direct);
+  if (rc == 0) { /* the same nonlinear run with the magnet stacks from their tables */
+    whirl_magnet_table_opts mo = whirl_magnet_table_opts_default();
+    for (size_t k = 0; k < sys->n_nl && rc == 0; k++) {
+      if (sys->nl[k].type != &whirl_nl_magnet_stack) continue;
+      whirl_magnet_table_info in;
+      if (whirl_nl_magnet_stack_set_table(&sys->nl[k], &mo, &in, &err)) {
+        fprintf(stderr, "bench_transient: %s\n", err.message);
+        rc = 1;
+        break;
+      }
+      printf("table      magnet stack %zu: %d x %d intervals, error %.3g at the midpoints (bound %.0e), %ld direct "
+             "evaluations to build\n",
+             k, in.n_r, in.n_z, in.err, in.tol, in.n_direct);
+    }
+    whirl_trajectory *tt = NULL;
+    o.linearize = 0;
+    if (rc == 0 && whirl_transient_solve(sys, &o, &tt, &err) != WHIRL_OK) {
+      fprintf(stderr, "bench_transient: %s\n", err.message);
+      rc = 1;
+    }
+    if (rc == 0) {
+      print_run("table", tt);
+      double tp, sp, rp;
+      whirl_trajectory_peak(tt, 0, 0.1 * o.t_end, &tp, &sp, &rp, &err);
+      printf("seed001: peak with table %.6g mm at %.6g s, direct %.6g mm at %.6g s (relative difference %.2g)\n",
+             1e3 * rp, tp, 1e3 * pk_direct[2], pk_direct[0], fabs(rp - pk_direct[2]) / pk_direct[2]);
+      printf("seed001: run time nonlinear direct / table = %.3f / %.3f s = %.1f\n", t_direct, tt->stats.seconds,
+             t_direct / tt->stats.seconds);
+    }
+    whirl_trajectory_free(tt);
+  }
   free(off);
   whirl_system_free(sys);
   whirl_model_free(md);
