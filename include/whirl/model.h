@@ -68,7 +68,20 @@ typedef struct whirl_mass {
 
 /* Linear bearing / spring-damper.  Force on `node`: f = -K (q_node - q_to) -
  * C (q_node' - q_to'), with the reaction on `to` (or ground).  The lateral
- * blocks are K = [[kxx, kxy], [kyx, kyy]], C likewise. */
+ * blocks are K = [[kxx, kxy], [kyx, kyy]], C likewise.
+ *
+ * Speed-dependent coefficients (oil-film or seal data): with n_speeds >= 2
+ * table speeds, each of the 8 lateral coefficients may be a table of
+ * n_speeds values over those speeds (table[WHIRL_BRG_TABLE_KXX] ...), which
+ * replaces its scalar (the scalar field is then ignored and 0 from the
+ * reader).  Values between the speeds follow the monotone cubic
+ * (include/whirl/interp.h); outside [speeds[0], speeds[n_speeds-1]] the end
+ * values hold and the analyses say so (system.h). */
+enum {
+  WHIRL_BRG_TABLE_KXX = 0, WHIRL_BRG_TABLE_KXY, WHIRL_BRG_TABLE_KYX, WHIRL_BRG_TABLE_KYY,
+  WHIRL_BRG_TABLE_CXX, WHIRL_BRG_TABLE_CXY, WHIRL_BRG_TABLE_CYX, WHIRL_BRG_TABLE_CYY,
+  WHIRL_BRG_NTABLES
+};
 typedef struct whirl_bearing {
   size_t node; /* node index */
   long to;     /* second node index, or WHIRL_GROUND */
@@ -77,8 +90,18 @@ typedef struct whirl_bearing {
   double kzz, czz;           /* axial stiffness [N/m] and damping [N s/m] */
   double ktt, ctt;           /* tilt stiffness [N m/rad] and damping [N m s/rad], on θx and θy */
   double ktor, ctor;         /* torsional stiffness [N m/rad] and damping [N m s/rad], on θz */
+  size_t n_speeds;           /* table points, 0 = constant coefficients only, else >= 2 */
+  double *speeds;            /* n_speeds spin speeds [rad/s], strictly increasing (owned by the model) */
+  double *table[WHIRL_BRG_NTABLES]; /* per coefficient (kxx..cyy order): n_speeds values [N/m] or
+                                       [N s/m] at speeds[], or NULL = the scalar (owned by the model) */
   whirl_srcpos pos;
 } whirl_bearing;
+
+/* Name of table k ("kxx" .. "cyy"). */
+const char *whirl_bearing_table_name(int k);
+/* Coefficient k of bearing b at spin speed `speed` [rad/s]: the table's
+ * monotone cubic (end values held outside) or the scalar. */
+double whirl_bearing_coef(const whirl_bearing *b, int k, double speed);
 
 typedef struct whirl_unbalance {
   size_t node;  /* node index */
@@ -268,6 +291,7 @@ whirl_status whirl_model_add_material(whirl_model *m, const whirl_material *mat,
 whirl_status whirl_model_add_node(whirl_model *m, const whirl_node *node, size_t *index);
 whirl_status whirl_model_add_rod(whirl_model *m, const whirl_rod *rod, size_t *index);
 whirl_status whirl_model_add_mass(whirl_model *m, const whirl_mass *mass, size_t *index);
+/* Copies b->speeds and b->table[] (the caller keeps its arrays). */
 whirl_status whirl_model_add_bearing(whirl_model *m, const whirl_bearing *b, size_t *index);
 whirl_status whirl_model_add_unbalance(whirl_model *m, const whirl_unbalance *u, size_t *index);
 whirl_status whirl_model_add_load(whirl_model *m, const whirl_load *load, size_t *index);
@@ -281,7 +305,9 @@ whirl_status whirl_model_add_harmonic_load(whirl_model *m, const whirl_harmonic_
 /* Parameter access by the path of its key in the model file, for sweeps and
  * command-line overrides: "journal_bearings[0].viscosity",
  * "harmonic_loads[1].fy", "base_motion.y", "masses[2].m",
- * "operating.speed", "gravity[1]".  Values are SI (the file's numbers
+ * "operating.speed", "gravity[1]", "bearings[0].kxx[3]" (entry 3 of a
+ * speed table; "bearings[0].speeds[1]" a table speed; a tabulated
+ * coefficient without an index is refused).  Values are SI (the file's numbers
  * after unit conversion).  Only numeric keys; the entry must exist.
  * WHIRL_EINVAL with a message naming the path (and a suggestion) otherwise.
  * Call whirl_model_validate after setting. */

@@ -79,6 +79,10 @@ typedef struct whirl_system {
   size_t n_elements;     /* Timoshenko elements after meshing */
   size_t n_nl;           /* nonlinear elements (magnet stacks, oil films, ...) */
   whirl_nl_element *nl;  /* their operations and parameters; not part of M, C, G, K */
+  double speed;          /* spin speed [rad/s] at which K and C hold the speed-dependent bearing
+                            entries (whirl_system_set_speed); assembly: the model's operating.speed, else 0 */
+  struct whirl_speed_dep *spd; /* the speed-dependent entries of K and C (private, src/fe/speed_dep.c);
+                            NULL when no bearing gives tables over speed */
 } whirl_system;
 
 /* Assemble the model (which must have passed whirl_model_validate; indexes,
@@ -138,6 +142,79 @@ whirl_status whirl_system_nl_eval(const whirl_system *sys, const whirl_system_po
  * nonlinear elements (n_nl = 0), so every linear solver takes it as is. */
 whirl_status whirl_system_linearize(const whirl_system *sys, const double *q0, double phid,
                                     whirl_system **out, whirl_error *err);
+
+/* ---- speed-dependent bearing coefficients -------------------------------
+ * A linear bearing may give kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy as tables
+ * over the spin speed (model.h whirl_bearing: `speeds` [rad/s] and the
+ * coefficient lists [N/m], [N s/m]), interpolated with the monotone cubic of
+ * include/whirl/interp.h; outside a table's range the end values hold.
+ * Assembly records, once, where those coefficients land in K and C (their
+ * positions in K.val and C.val after the rigid-link reduction, the entries
+ * kept in the pattern even when a value is 0) and the constant rest of each
+ * such entry, so moving to another speed rewrites only those entries:
+ * O(number of tabulated terms), no re-assembly, no pattern change.  M, G,
+ * f_static and the pattern of K and C never depend on the speed.
+ *
+ * Which speed K and C hold: sys->speed.  Every solver that works at a speed
+ * sets it (modal at --speed, unbalance response per speed, transient at the
+ * current spin speed, Campbell per speed).
+ *
+ * Reentrancy.  whirl_system_set_speed writes sys->K.val and sys->C.val: one
+ * thread per system.  Threads sharing one system (Campbell's OpenMP loop over
+ * speeds) each take a view instead:
+ *
+ *     whirl_system_view v;
+ *     if (whirl_system_view_at_speed(sys, speed, &v)) ...ENOMEM...;
+ *     whirl_modal_solve(&v.sys, &mo, &modes, &err);   // any const whirl_system * use
+ *     whirl_system_view_free(&v);
+ *
+ * The view is a struct copy of *sys that shares every array except K.val and
+ * C.val, which it owns (copied from sys, then the speed entries rewritten):
+ * 8 (nnz(K) + nnz(C)) bytes and one memcpy per speed, and nothing at all
+ * (v.sys is a plain copy, no allocation) when the system does not depend on
+ * speed.  Never pass &v.sys to whirl_system_free or whirl_system_linearize;
+ * it is valid while sys is.  Reading sys from several threads is safe. */
+
+/* 1 when K or C depend on the spin speed (some bearing gives tables), else 0. */
+int whirl_system_speed_dependent(const whirl_system *sys);
+
+/* The speed range where every bearing table has data: the intersection of
+ * [speeds[0], speeds[n-1]] over all tables [rad/s].  Without tables
+ * *lo = -HUGE_VAL, *hi = HUGE_VAL.  Returns the number of tables. */
+size_t whirl_system_speed_range(const whirl_system *sys, double *lo, double *hi);
+
+/* Number of bearing tables whose range does not contain `speed` (their end
+ * values are used there): 0 inside the common range. */
+size_t whirl_system_speed_outside(const whirl_system *sys, double speed);
+
+/* Put K and C at spin speed `speed` [rad/s] (sys->speed = speed).  Not
+ * thread-safe on a shared system (see above).  Returns the number of tables
+ * that were held at an end value (whirl_system_speed_outside). */
+size_t whirl_system_set_speed(whirl_system *sys, double speed);
+
+/* Reentrant low-level form: K_val (nnz(K)) and C_val (nnz(C)) must hold
+ * sys->K.val and sys->C.val (or a previous call's output for this system);
+ * the speed-dependent entries are rewritten for `speed`, nothing else is
+ * touched.  Either may be NULL (then skipped).  Returns as above. */
+size_t whirl_system_speed_values(const whirl_system *sys, double speed, double *K_val, double *C_val);
+
+typedef struct whirl_system_view {
+  whirl_system sys; /* use as const whirl_system *: &v.sys */
+  double *val;      /* owned: K values then C values; NULL when sys does not depend on speed */
+} whirl_system_view;
+
+/* A per-thread view of sys at `speed` (see above).  WHIRL_ENOMEM (v zeroed)
+ * when out of memory. */
+whirl_status whirl_system_view_at_speed(const whirl_system *sys, double speed, whirl_system_view *v);
+void whirl_system_view_free(whirl_system_view *v);
+
+/* Spin-speed derivative of the bearing forces' linear terms, for Jacobians:
+ * y (n live) += (dK/dΩ) q + (dC/dΩ) qd at `speed`, with the analytic
+ * derivative of the interpolant (0 outside a table).  q or qd may be NULL
+ * (= 0).  rows (may be NULL, n entries) gets 1 on every row any
+ * speed-dependent entry can touch (the Jacobian pattern). */
+void whirl_system_speed_dforce(const whirl_system *sys, double speed, const double *q, const double *qd,
+                               double *y, unsigned char *rows);
 
 /* Live DOF of (FE node, dof), -1 when eliminated or dependent (a slave DOF
  * of a rigid link; see whirl_system_dof_terms). */
