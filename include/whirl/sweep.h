@@ -97,7 +97,8 @@ typedef struct whirl_sweep_opts {
   double perturb_abs;            /* plus this on the probe's x and y [m]; 0: none */
   size_t lyapunov_every;         /* largest Lyapunov exponent on every k-th value of each parameter
                                     (indices i % k == 0 and j % k == 0); 0: none.  Any kind */
-  double lyap_d0;                /* companion distance d0 [SI state norm] (0: 1e-8) */
+  double lyap_d0;                /* smallest companion distance d0 [SI state norm] (0: 1e-8); a segment
+                                    starts at max(d0, 1e-4 |y|) */
   int lyap_periods;              /* excitation periods per renormalisation segment (0: 1) */
   double rtol;                   /* transient relative tolerance (0: 1e-6) */
   double atol_q;                 /* absolute tolerance on displacements [m, rad] (0: transient default) */
@@ -222,8 +223,8 @@ int whirl_chaos_wandering(const double *a, const double *b, size_t n, size_t str
 
 /* Largest Lyapunov exponent of the transient problem (sys, opts) by
  * Benettin's renormalisation: segments of length tau [s] from opts->t0 to
- * opts->t_end, exponents accumulated after t_from [s]; d0 the companion's
- * distance (state norm, SI).  The reference starts at opts' initial state,
+ * opts->t_end, exponents accumulated after t_from [s]; d0 the smallest companion
+ * distance (state norm, SI; a segment starts at max(d0, 1e-4 |y|)).  The reference starts at opts' initial state,
  * the companion displaced along the probe's x displacement.  *steps (may be
  * NULL) gets the IDA steps. */
 whirl_status whirl_lyapunov_largest(const whirl_system *sys, const whirl_transient_opts *opts, double tau,

@@ -7,8 +7,13 @@
  * A reference trajectory y1 and a companion y2 = y1 + d0 u are integrated
  * over segments of length τ; at the end of segment i the distance
  * d_i = |y2 - y1| (Euclidean over the live displacements and velocities, SI)
- * gives ln(d_i / d0), and the companion restarts at y1 + d0 (y2 - y1) / d_i.
- * λ = Σ ln(d_i / d0) / (the time those segments cover).  With d0 small the
+ * gives ln(d_i / d0_i), and the companion restarts at y1 + d0_{i+1} (y2 -
+ * y1) / d_i.  λ = Σ ln(d_i / d0_i) / (the time those segments cover).  The
+ * start distance d0_i is the caller's d0 or 1e-4 |y1| at the segment start,
+ * whichever is larger: the two runs are integrated separately, each with an
+ * error of about rtol |y1|, which must stay far below their separation
+ * (with d0 = 1e-8 against |y1| = 1e-3 and rtol 1e-6 the estimate of -ζ ω_n
+ * was 7 % off; measured while writing tests/cli/sweep.sh).  With d0 small the
  * companion stays in the linear neighbourhood of y1, so λ is the growth rate
  * of the tangent flow along the dominant direction; for a linear damped
  * oscillator it is the decay rate -ζ ω_n of the free response (tested).
@@ -35,6 +40,20 @@ static void end_state(const whirl_trajectory *tr, size_t n_full, double *q, doub
       q[f] = tr->q[last * w + 6 * p + (size_t)d];
       qd[f] = tr->qd[last * w + 6 * p + (size_t)d];
     }
+}
+
+/* Companion distance for a segment starting at (q, v): d0, or 1e-4 of the
+ * state's norm when that is larger, so that the two runs' integration errors
+ * (about rtol |y| each) stay far below their separation. */
+#define LYAP_REL_D0 1e-4
+
+static double state_norm(const whirl_system *sys, const double *q, const double *v) {
+  double s = 0.0;
+  for (size_t i = 0; i < sys->n; i++) {
+    size_t f = sys->full_of_live[i];
+    s += q[f] * q[f] + v[f] * v[f];
+  }
+  return sqrt(s);
 }
 
 static double distance(const whirl_system *sys, const double *q1, const double *v1, const double *q2,
@@ -70,7 +89,7 @@ whirl_status whirl_lyapunov_largest(const whirl_system *sys, const whirl_transie
     dir = 6 * opts->probes[0] + WHIRL_DOF_X;
 
   whirl_status s = WHIRL_OK;
-  double t = opts->t0, phi = opts->phi0, speed = opts->speed0, sum = 0.0, span = 0.0;
+  double t = opts->t0, phi = opts->phi0, speed = opts->speed0, sum = 0.0, span = 0.0, dseg = d0;
   long nsteps = 0;
   int first = 1;
   while (t < opts->t_end - 1e-12 * fabs(opts->t_end)) {
@@ -100,7 +119,8 @@ whirl_status whirl_lyapunov_largest(const whirl_system *sys, const whirl_transie
           q2[6 * tr1->probe[p] + (size_t)d] = tr1->q[6 * p + (size_t)d];
           v2[6 * tr1->probe[p] + (size_t)d] = tr1->qd[6 * p + (size_t)d];
         }
-      q2[dir] += d0;
+      dseg = fmax(d0, LYAP_REL_D0 * state_norm(sys, q2, v2));
+      q2[dir] += dseg;
     }
     if (!s) {
       nsteps += tr1->stats.n_steps;
@@ -130,13 +150,15 @@ whirl_status whirl_lyapunov_largest(const whirl_system *sys, const whirl_transie
       break;
     }
     if (t_next > t_from + 1e-12 * fabs(t_from)) {
-      sum += log(d / d0);
+      sum += log(d / dseg);
       span += t_next - t;
     }
+    double dnext = fmax(d0, LYAP_REL_D0 * state_norm(sys, q1, v1));
     for (size_t f = 0; f < nf; f++) {
-      q2[f] = q1[f] + d0 * (q2[f] - q1[f]) / d;
-      v2[f] = v1[f] + d0 * (v2[f] - v1[f]) / d;
+      q2[f] = q1[f] + dnext * (q2[f] - q1[f]) / d;
+      v2[f] = v1[f] + dnext * (v2[f] - v1[f]) / d;
     }
+    dseg = dnext;
     t = t_next;
     first = 0;
   }
