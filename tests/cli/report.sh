@@ -36,6 +36,12 @@ check "missing model: no page" '[ ! -e "$TMP/miss/report.html" ]'
 "$WHIRL" help report | grep -q "report.html"
 check "whirl help report" '[ $? -eq 0 ]'
 
+# every subcommand has its help page
+for c in $("$WHIRL" help | awk '/^commands:/ { on = 1; next } /^$/ { on = 0 } on && $1 != "help" { print $1 }'); do
+  "$WHIRL" help "$c" > "$TMP/help" 2>&1
+  check "whirl help $c" '[ $? -eq 0 ] && grep -q "^usage: whirl " "$TMP/help"'
+done
+
 # ---- two-disk rotor ----
 "$WHIRL" report "$TWO" --out "$TMP/two" --operating 3000rpm:3600rpm --speeds 0:5400rpm:31 \
   --response-speeds 0:5400rpm:151 --quiet 2> "$TMP/err"
