@@ -229,7 +229,7 @@ done:
 
 /* Full DOFs and coefficients that full DOF f stands for after the
  * constraint: itself, or its master DOFs. */
-static size_t full_terms(const whirl_system *sys, size_t f, size_t idx[2], double c[2]) {
+size_t whirl_fe_full_terms(const whirl_system *sys, size_t f, size_t idx[2], double c[2]) {
   long k = sys->dep_of_full ? sys->dep_of_full[f] : -1;
   if (k < 0) {
     idx[0] = f;
@@ -257,7 +257,7 @@ static whirl_status constrain(whirl_triplets *t, const whirl_system *sys) {
   for (size_t p = 0; p < t->nnz; p++) {
     size_t ri[2], ci[2];
     double rc[2], cc[2];
-    size_t nr = full_terms(sys, (size_t)t->row[p], ri, rc), nc = full_terms(sys, (size_t)t->col[p], ci, cc);
+    size_t nr = whirl_fe_full_terms(sys, (size_t)t->row[p], ri, rc), nc = whirl_fe_full_terms(sys, (size_t)t->col[p], ci, cc);
     for (size_t a = 0; a < nr; a++)
       for (size_t b = 0; b < nc; b++)
         if ((s = whirl_triplets_add(&out, ri[a], ci[b], rc[a] * cc[b] * t->val[p]))) {
@@ -323,7 +323,7 @@ static whirl_status make_nonlinear(const whirl_fe_mesh *mesh, whirl_system *sys,
           /* at a slave node of a rigid link the element acts on the master's DOFs */
           size_t idx[2];
           double c[2];
-          size_t nt = full_terms(sys, WHIRL_DOF_PER_NODE * e->node[d / WHIRL_DOF_PER_NODE] + d % WHIRL_DOF_PER_NODE,
+          size_t nt = whirl_fe_full_terms(sys, WHIRL_DOF_PER_NODE * e->node[d / WHIRL_DOF_PER_NODE] + d % WHIRL_DOF_PER_NODE,
                                  idx, c);
           for (size_t t = 0; t < nt; t++)
             if (c[t] != 0.0) used[idx[t]] = 1;
@@ -380,6 +380,7 @@ whirl_status whirl_system_assemble(const whirl_model *model, whirl_system **out,
     mark_used(&full[k], used);
   }
   if ((s = make_nonlinear(&mesh, sys, used, err))) goto fail;
+  whirl_fe_speed_mark(model, sys, used); /* tabulated bearing coefficients keep their DOFs live */
 
   /* DOF elimination: a DOF no matrix touches carries nothing. */
   size_t n = 0;
@@ -399,6 +400,8 @@ whirl_status whirl_system_assemble(const whirl_model *model, whirl_system **out,
     whirl_csc_free(&full[k]);
   }
 
+  /* speed-dependent bearing entries, at the model's operating speed (0 when not given) */
+  if ((s = whirl_fe_speed_build(model, sys, model->operating.present ? model->operating.speed : 0.0))) goto fail;
   if ((s = static_loads(model, sys, err))) goto fail;
   sys->total_mass = rigid_quadratic(&sys->M, sys->full_of_live, WHIRL_DOF_X);
   sys->total_Jp = rigid_quadratic(&sys->M, sys->full_of_live, WHIRL_DOF_TZ);
@@ -433,6 +436,7 @@ void whirl_system_free(whirl_system *sys) {
   whirl_csc_free(&sys->G);
   whirl_csc_free(&sys->K);
   free(sys->f_static);
+  whirl_fe_speed_dep_free(sys->spd);
   for (size_t k = 0; k < sys->n_nl; k++)
     if (sys->nl[k].type && sys->nl[k].type->free_params) sys->nl[k].type->free_params(sys->nl[k].params);
   free(sys->nl);

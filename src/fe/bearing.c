@@ -25,8 +25,13 @@ static void bearing_block(double B[36], double xx, double xy, double yx, double 
 }
 
 void whirl_fe_bearing(const whirl_bearing *b, double K[36], double C[36]) {
-  if (K) bearing_block(K, b->kxx, b->kxy, b->kyx, b->kyy, b->kzz, b->ktt, b->ktor);
-  if (C) bearing_block(C, b->cxx, b->cxy, b->cyx, b->cyy, b->czz, b->ctt, b->ctor);
+  /* a coefficient given as a table over speed is not part of the constant block */
+  double v[WHIRL_BRG_NTABLES] = {b->kxx, b->kxy, b->kyx, b->kyy, b->cxx, b->cxy, b->cyx, b->cyy};
+  if (b->n_speeds >= 2 && b->speeds)
+    for (int k = 0; k < WHIRL_BRG_NTABLES; k++)
+      if (b->table[k]) v[k] = 0.0;
+  if (K) bearing_block(K, v[0], v[1], v[2], v[3], b->kzz, b->ktt, b->ktor);
+  if (C) bearing_block(C, v[4], v[5], v[6], v[7], b->czz, b->ctt, b->ctor);
 }
 
 size_t whirl_fe_bearing_count(const whirl_model *model) { return model->n_bearings; }

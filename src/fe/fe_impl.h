@@ -77,8 +77,33 @@ void whirl_fe_lumped_mass(const whirl_mass *mass, double M[36], double G[36]);
 
 /* 6 x 6 stiffness and damping of a bearing between a node and ground: K and C
  * with the lateral 2 x 2 blocks acting on (x, y) as in f = -K q - C q'.
- * Between two nodes the element matrix is [[B, -B], [-B, B]]. */
+ * Between two nodes the element matrix is [[B, -B], [-B, B]].  The constant
+ * part only: a coefficient given as a table over speed is 0 here (assembly
+ * adds it through the speed-dependent entries, speed_dep.c). */
 void whirl_fe_bearing(const whirl_bearing *b, double K[36], double C[36]);
+/* The same with the tables evaluated at spin speed `speed` [rad/s]. */
+void whirl_fe_bearing_at(const whirl_bearing *b, double speed, double K[36], double C[36]);
+
+/* ---- speed-dependent entries (speed_dep.c, system.h) ---------------------
+ * whirl_fe_speed_mark: before DOF elimination, mark the full DOFs the
+ * tabulated coefficients act on (after the rigid-link reduction).
+ * whirl_fe_speed_build: after compaction (K, C hold the constant parts),
+ * record the terms and their positions (adding explicit zeros to the
+ * pattern where needed) and put K, C at `speed`.
+ * whirl_fe_speed_base: copies of sys->K, sys->C with the constant parts
+ * only (the speed terms removed exactly).
+ * whirl_fe_speed_clone: give `to` (whose K, C hold constant parts on the same
+ * live DOFs, e.g. base + nonlinear linearisation) from's tables and terms,
+ * bound to to's pattern, at from->speed. */
+struct whirl_speed_dep;
+void whirl_fe_speed_mark(const whirl_model *md, const whirl_system *sys, unsigned char *used);
+whirl_status whirl_fe_speed_build(const whirl_model *md, whirl_system *sys, double speed);
+whirl_status whirl_fe_speed_base(const whirl_system *sys, whirl_csc *K, whirl_csc *C);
+whirl_status whirl_fe_speed_clone(const whirl_system *from, whirl_system *to);
+void whirl_fe_speed_dep_free(struct whirl_speed_dep *d);
+/* Full DOFs and coefficients full DOF f stands for after the rigid-link
+ * constraint: itself, or its master DOFs (assemble.c). */
+size_t whirl_fe_full_terms(const whirl_system *sys, size_t f, size_t idx[2], double c[2]);
 
 /* ---- linear-element interface ------------------------------------------
  * Assembly walks whirl_fe_linear_kinds[]: each row counts the instances of

@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fe/fe_impl.h"
 #include "whirl/system.h"
 
 size_t whirl_system_nl_n_states(const whirl_system *sys) {
@@ -106,6 +107,7 @@ whirl_status whirl_system_linearize(const whirl_system *sys, const double *q0, d
   *out = NULL;
   whirl_status s = WHIRL_ENOMEM;
   whirl_triplets tk = {0}, tc = {0};
+  whirl_csc Kb = {0}, Cb = {0};
   whirl_system *lin = calloc(1, sizeof *lin);
   if (!lin) goto fail;
   *lin = *sys;
@@ -122,6 +124,7 @@ whirl_status whirl_system_linearize(const whirl_system *sys, const double *q0, d
   memset(&lin->K, 0, sizeof lin->K);
   lin->n_nl = 0;
   lin->nl = NULL;
+  lin->spd = NULL;
   DUP_ARRAY(lin->node_z, sys->node_z, sys->n_nodes);
   DUP_ARRAY(lin->node_label, sys->node_label, sys->n_nodes);
   DUP_ARRAY(lin->live_of_full, sys->live_of_full, sys->n_full);
@@ -133,14 +136,22 @@ whirl_status whirl_system_linearize(const whirl_system *sys, const double *q0, d
       (s = whirl_triplets_init(&tc, sys->n, sys->n, 36 * sys->n_nl + 1)))
     goto fail;
   if ((s = whirl_system_nl_forces(sys, q0, NULL, phid, NULL, &tk, &tc, err))) goto fail;
+  /* speed-dependent bearing entries: linearise on the constant parts, then
+   * bind the same tables to the new pattern at sys->speed */
+  if ((s = whirl_fe_speed_base(sys, &Kb, &Cb))) goto fail;
   if ((s = copy_csc(&sys->M, &lin->M)) || (s = copy_csc(&sys->G, &lin->G)) ||
-      (s = add_triplets(&sys->K, &tk, &lin->K)) || (s = add_triplets(&sys->C, &tc, &lin->C)))
+      (s = add_triplets(&Kb, &tk, &lin->K)) || (s = add_triplets(&Cb, &tc, &lin->C)))
     goto fail;
+  if ((s = whirl_fe_speed_clone(sys, lin))) goto fail;
+  whirl_csc_free(&Kb);
+  whirl_csc_free(&Cb);
   whirl_triplets_free(&tk);
   whirl_triplets_free(&tc);
   *out = lin;
   return WHIRL_OK;
 fail:
+  whirl_csc_free(&Kb);
+  whirl_csc_free(&Cb);
   if (s == WHIRL_OK) s = WHIRL_ENOMEM;
   if (s == WHIRL_ENOMEM && err && err->code == WHIRL_OK)
     whirl_error_set(err, s, NULL, 0, 0, "out of memory while linearising the system");

@@ -3,6 +3,8 @@
 #include "whirl/model.h"
 
 #include <stdlib.h>
+
+#include "whirl/interp.h"
 #include <string.h>
 
 whirl_model *whirl_model_new(const char *source) {
@@ -49,7 +51,6 @@ WHIRL_MODEL_ADDER(whirl_model_add_material, whirl_material, materials, n_materia
 WHIRL_MODEL_ADDER(whirl_model_add_node, whirl_node, nodes, n_nodes)
 WHIRL_MODEL_ADDER(whirl_model_add_rod, whirl_rod, rods, n_rods)
 WHIRL_MODEL_ADDER(whirl_model_add_mass, whirl_mass, masses, n_masses)
-WHIRL_MODEL_ADDER(whirl_model_add_bearing, whirl_bearing, bearings, n_bearings)
 WHIRL_MODEL_ADDER(whirl_model_add_unbalance, whirl_unbalance, unbalances, n_unbalances)
 WHIRL_MODEL_ADDER(whirl_model_add_load, whirl_load, loads, n_loads)
 WHIRL_MODEL_ADDER(whirl_model_add_magnet_bearing, whirl_magnet_bearing, magnet_bearings, n_magnet_bearings)
@@ -58,6 +59,59 @@ WHIRL_MODEL_ADDER(whirl_model_add_magnetic_control, whirl_magnetic_control, magn
                   n_magnetic_controls)
 WHIRL_MODEL_ADDER(whirl_model_add_harmonic_load, whirl_harmonic_load, harmonic_loads, n_harmonic_loads)
 #undef WHIRL_MODEL_ADDER
+
+const char *whirl_bearing_table_name(int k) {
+  static const char *const names[WHIRL_BRG_NTABLES] = {"kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy"};
+  return k >= 0 && k < WHIRL_BRG_NTABLES ? names[k] : "?";
+}
+
+double whirl_bearing_coef(const whirl_bearing *b, int k, double speed) {
+  if (b->n_speeds >= 2 && b->speeds && b->table[k])
+    return whirl_interp_monotone(b->speeds, b->table[k], b->n_speeds, speed, NULL);
+  const double scalar[WHIRL_BRG_NTABLES] = {b->kxx, b->kxy, b->kyx, b->kyy, b->cxx, b->cxy, b->cyx, b->cyy};
+  return scalar[k];
+}
+
+static void bearing_tables_free(whirl_bearing *b) {
+  free(b->speeds);
+  b->speeds = NULL;
+  for (int k = 0; k < WHIRL_BRG_NTABLES; k++) {
+    free(b->table[k]);
+    b->table[k] = NULL;
+  }
+}
+
+/* b's tables as owned copies in *dst (a struct copy of b); 0 or -1 (nothing owned then). */
+static int bearing_tables_dup(whirl_bearing *dst, const whirl_bearing *b) {
+  *dst = *b;
+  dst->speeds = NULL;
+  for (int k = 0; k < WHIRL_BRG_NTABLES; k++) dst->table[k] = NULL;
+  if (!b->speeds || b->n_speeds == 0) {
+    dst->n_speeds = 0;
+    return 0;
+  }
+  size_t bytes = b->n_speeds * sizeof(double);
+  if (b->n_speeds > ((size_t)-1) / sizeof(double) || !(dst->speeds = malloc(bytes))) return -1;
+  memcpy(dst->speeds, b->speeds, bytes);
+  for (int k = 0; k < WHIRL_BRG_NTABLES; k++) {
+    if (!b->table[k]) continue;
+    if (!(dst->table[k] = malloc(bytes))) {
+      bearing_tables_free(dst);
+      return -1;
+    }
+    memcpy(dst->table[k], b->table[k], bytes);
+  }
+  return 0;
+}
+
+whirl_status whirl_model_add_bearing(whirl_model *m, const whirl_bearing *b, size_t *index) {
+  if (!m || !b) return WHIRL_EINVAL;
+  whirl_bearing copy;
+  if (bearing_tables_dup(&copy, b)) return WHIRL_ENOMEM;
+  whirl_status s = push((void **)&m->bearings, &m->n_bearings, &copy, sizeof copy, index);
+  if (s) bearing_tables_free(&copy);
+  return s;
+}
 
 whirl_status whirl_model_add_rigid_link(whirl_model *m, const whirl_rigid_link *link, size_t *index) {
   if (!m || !link || (link->n_slaves && !link->slaves)) return WHIRL_EINVAL;
@@ -95,6 +149,7 @@ whirl_model *whirl_model_copy(const whirl_model *m) {
   c->rods = NULL;
   c->masses = NULL;
   c->bearings = NULL;
+  c->n_bearings = 0; /* re-added below with their tables */
   c->unbalances = NULL;
   c->loads = NULL;
   c->magnet_bearings = NULL;
@@ -109,7 +164,8 @@ whirl_model *whirl_model_copy(const whirl_model *m) {
   bad |= dup_array((void **)&c->nodes, m->nodes, m->n_nodes, sizeof *m->nodes);
   bad |= dup_array((void **)&c->rods, m->rods, m->n_rods, sizeof *m->rods);
   bad |= dup_array((void **)&c->masses, m->masses, m->n_masses, sizeof *m->masses);
-  bad |= dup_array((void **)&c->bearings, m->bearings, m->n_bearings, sizeof *m->bearings);
+  for (size_t i = 0; !bad && i < m->n_bearings; i++)
+    bad |= whirl_model_add_bearing(c, &m->bearings[i], NULL) != WHIRL_OK;
   bad |= dup_array((void **)&c->unbalances, m->unbalances, m->n_unbalances, sizeof *m->unbalances);
   bad |= dup_array((void **)&c->loads, m->loads, m->n_loads, sizeof *m->loads);
   bad |= dup_array((void **)&c->magnet_bearings, m->magnet_bearings, m->n_magnet_bearings,
@@ -144,6 +200,7 @@ void whirl_model_free(whirl_model *m) {
   free(m->nodes);
   free(m->rods);
   free(m->masses);
+  for (size_t i = 0; i < m->n_bearings; i++) bearing_tables_free(&m->bearings[i]);
   free(m->bearings);
   free(m->unbalances);
   free(m->loads);

@@ -667,7 +667,10 @@ typedef enum fkind {
   F_MATERIAL, /* size_t: index of the material with this name */
   F_SPEED,   /* double [rad/s]: a number in rad/s, or a string with a unit ("3000rpm") */
   F_BOOL,    /* int 0 or 1: true / false, or the integers 0 / 1 */
-  F_NODE_LIST /* rigid link slaves: a non-empty list of node ids (reader's buffer) */
+  F_NODE_LIST, /* rigid link slaves: a non-empty list of node ids (reader's buffer) */
+  F_COEF,    /* bearing coefficient: a number (the double at offset), or a list of numbers over the
+                bearing's `speeds` (table index slot - WHIRL_BRG_KXX, malloc'd into the record) */
+  F_SPEED_LIST /* bearing `speeds`: a list of speeds (numbers in rad/s or strings with a unit) */
 } fkind;
 
 typedef struct field {
@@ -691,7 +694,10 @@ typedef union record {
   whirl_node node;
   whirl_rod rod;
   whirl_mass mass;
-  whirl_bearing bearing;
+  struct bearing_rec {
+    whirl_bearing b;              /* speeds[] and table[] malloc'd by the reader, freed after adding */
+    size_t n_table[WHIRL_BRG_NTABLES]; /* length of each table list as read */
+  } bearing;
   whirl_unbalance unbalance;
   whirl_load load;
   struct magnet_rec {
@@ -740,15 +746,21 @@ static const field mass_fields[] = {
     {"Jp", F_NUMBER, WHIRL_MASS_JP, offsetof(whirl_mass, Jp), false},
 };
 #define BRG(f, S) {#f, F_NUMBER, WHIRL_BRG_##S, offsetof(whirl_bearing, f), false}
+#define BRGT(f, S) {#f, F_COEF, WHIRL_BRG_##S, offsetof(whirl_bearing, f), false}
+_Static_assert(WHIRL_BRG_CYY - WHIRL_BRG_KXX == WHIRL_BRG_TABLE_CYY - WHIRL_BRG_TABLE_KXX &&
+                   WHIRL_BRG_TABLE_KXX == 0,
+               "bearing coefficient slots kxx..cyy follow the table order");
 static const field bearing_fields[] = {
     {"node", F_NODE, WHIRL_BRG_NODE, offsetof(whirl_bearing, node), true},
     {"to", F_NODE_TO, WHIRL_BRG_TO, offsetof(whirl_bearing, to), false},
-    BRG(kxx, KXX), BRG(kxy, KXY), BRG(kyx, KYX), BRG(kyy, KYY),
-    BRG(cxx, CXX), BRG(cxy, CXY), BRG(cyx, CYX), BRG(cyy, CYY),
+    {"speeds", F_SPEED_LIST, WHIRL_BRG_SPEEDS, offsetof(whirl_bearing, speeds), false},
+    BRGT(kxx, KXX), BRGT(kxy, KXY), BRGT(kyx, KYX), BRGT(kyy, KYY),
+    BRGT(cxx, CXX), BRGT(cxy, CXY), BRGT(cyx, CYX), BRGT(cyy, CYY),
     BRG(kzz, KZZ), BRG(czz, CZZ), BRG(ktt, KTT), BRG(ctt, CTT),
     BRG(ktor, KTOR), BRG(ctor, CTOR),
 };
 #undef BRG
+#undef BRGT
 static const field unbalance_fields[] = {
     {"node", F_NODE, WHIRL_UNB_NODE, offsetof(whirl_unbalance, node), true},
     {"me", F_NUMBER, WHIRL_UNB_ME, offsetof(whirl_unbalance, me), true},
@@ -856,6 +868,7 @@ static whirl_status finish_journal(reader *r, const ynode *map, record *rec, whi
 static whirl_status finish_magctl(reader *r, const ynode *map, record *rec, whirl_srcpos *slots);
 static whirl_status finish_base(reader *r, const ynode *map, record *rec, whirl_srcpos *slots);
 static whirl_status finish_operating(reader *r, const ynode *map, record *rec, whirl_srcpos *slots);
+static whirl_status finish_bearing(reader *r, const ynode *map, record *rec, whirl_srcpos *slots);
 
 #define NFIELDS(a) (sizeof(a) / sizeof((a)[0]))
 static const section sections[] = {
@@ -865,7 +878,7 @@ static const section sections[] = {
     {WHIRL_SEC_ROD, "rods", "rod", rod_fields, NFIELDS(rod_fields), offsetof(whirl_rod, pos), finish_rod, false},
     {WHIRL_SEC_MASS, "masses", "mass", mass_fields, NFIELDS(mass_fields), offsetof(whirl_mass, pos), NULL, false},
     {WHIRL_SEC_BEARING, "bearings", "bearing", bearing_fields, NFIELDS(bearing_fields),
-     offsetof(whirl_bearing, pos), NULL, false},
+     offsetof(struct bearing_rec, b.pos), finish_bearing, false},
     {WHIRL_SEC_UNBALANCE, "unbalance", "unbalance", unbalance_fields, NFIELDS(unbalance_fields),
      offsetof(whirl_unbalance, pos), NULL, false},
     {WHIRL_SEC_LOAD, "loads", "load", load_fields, NFIELDS(load_fields), offsetof(whirl_load, pos), NULL, false},
@@ -998,6 +1011,28 @@ static whirl_status find_material(reader *r, const ynode *v, place at, size_t *i
   return WHIRL_OK;
 }
 
+/* A speed: a plain number is rad/s; text goes through the one speed parser. */
+static whirl_status get_speed(reader *r, const ynode *v, place at, double *out) {
+  char pb[PLACEBUF];
+  whirl_status st;
+  double x;
+  if (v->kind == Y_SCALAR && classify(r, v, &(int){0}, &(size_t){0}) == S_STRING) {
+    const char *s;
+    size_t len;
+    whirl_error perr;
+    if ((st = get_string(r, v, at, &s, &len)) != WHIRL_OK) return st;
+    if (whirl_parse_speed(s, &x, &perr) != WHIRL_OK)
+      return FAIL(r, WHIRL_EINVAL, v, "%s: %s", place_str(pb, sizeof pb, at), perr.message);
+    if (!isfinite(x))
+      return FAIL(r, WHIRL_EINVAL, v, "%s is out of range (too large for a double)", place_str(pb, sizeof pb, at));
+  } else if ((st = get_number(r, v, at, &x)) != WHIRL_OK) {
+    if (st == WHIRL_EPARSE) return type_error(r, v, at, "a speed (a number in rad/s, or e.g. 3000rpm)");
+    return st;
+  }
+  *out = x;
+  return WHIRL_OK;
+}
+
 /* Read one value into the record according to its field. */
 static whirl_status read_field(reader *r, const field *f, const char *what, const ynode *v, record *rec,
                                whirl_srcpos *slots) {
@@ -1070,22 +1105,39 @@ static whirl_status read_field(reader *r, const field *f, const char *what, cons
     return WHIRL_OK;
   }
   case F_SPEED: {
-    /* A plain number is rad/s; text goes through the one speed parser. */
     double x;
-    if (v->kind == Y_SCALAR && classify(r, v, &(int){0}, &(size_t){0}) == S_STRING) {
-      const char *s;
-      size_t len;
-      whirl_error perr;
-      if ((st = get_string(r, v, at, &s, &len)) != WHIRL_OK) return st;
-      if (whirl_parse_speed(s, &x, &perr) != WHIRL_OK)
-        return FAIL(r, WHIRL_EINVAL, v, "%s: %s", place_str(pb, sizeof pb, at), perr.message);
-      if (!isfinite(x))
-        return FAIL(r, WHIRL_EINVAL, v, "%s is out of range (too large for a double)", place_str(pb, sizeof pb, at));
-    } else if ((st = get_number(r, v, at, &x)) != WHIRL_OK) {
-      if (st == WHIRL_EPARSE) return type_error(r, v, at, "a speed (a number in rad/s, or e.g. 3000rpm)");
-      return st;
-    }
+    if ((st = get_speed(r, v, at, &x)) != WHIRL_OK) return st;
     memcpy(dst, &x, sizeof x);
+    break;
+  }
+  case F_SPEED_LIST:
+  case F_COEF: {
+    bool speeds = f->kind == F_SPEED_LIST;
+    if (!speeds && v->kind != Y_SEQ) {
+      double x;
+      if ((st = get_number(r, v, at, &x)) != WHIRL_OK) return st; /* (a list is the table form) */
+      memcpy(dst, &x, sizeof x);
+      break;
+    }
+    if (v->kind != Y_SEQ) return type_error(r, v, at, "a list of speeds (numbers in rad/s, or e.g. 3000rpm)");
+    double *a = malloc((v->len ? v->len : 1) * sizeof *a);
+    if (!a) return no_memory(r);
+    size_t j = 0;
+    for (uint32_t c = v->first; c != YNONE && st == WHIRL_OK; c = r->doc.nodes[c].next, j++) {
+      const ynode *e = &r->doc.nodes[c];
+      st = speeds ? get_speed(r, e, at, &a[j]) : get_number(r, e, at, &a[j]);
+    }
+    struct bearing_rec *br = &rec->bearing;
+    if (speeds) {
+      br->b.speeds = a;
+      br->b.n_speeds = v->len;
+    } else {
+      int k = f->slot - WHIRL_BRG_KXX;
+      br->b.table[k] = a;
+      br->n_table[k] = v->len;
+      memset(dst, 0, sizeof(double)); /* the scalar is unused when the table is given */
+    }
+    if (st != WHIRL_OK) return st;
     break;
   }
   case F_BOOL: {
@@ -1151,7 +1203,7 @@ static whirl_status add_record(reader *r, whirl_section sec, const record *rec) 
   case WHIRL_SEC_NODE: st = whirl_model_add_node(m, &rec->node, NULL); break;
   case WHIRL_SEC_ROD: st = whirl_model_add_rod(m, &rec->rod, NULL); break;
   case WHIRL_SEC_MASS: st = whirl_model_add_mass(m, &rec->mass, NULL); break;
-  case WHIRL_SEC_BEARING: st = whirl_model_add_bearing(m, &rec->bearing, NULL); break;
+  case WHIRL_SEC_BEARING: st = whirl_model_add_bearing(m, &rec->bearing.b, NULL); break;
   case WHIRL_SEC_UNBALANCE: st = whirl_model_add_unbalance(m, &rec->unbalance, NULL); break;
   case WHIRL_SEC_LOAD: st = whirl_model_add_load(m, &rec->load, NULL); break;
   case WHIRL_SEC_MAGNET: st = whirl_model_add_magnet_bearing(m, &rec->magnet.mb, NULL); break;
@@ -1171,13 +1223,24 @@ static whirl_status add_record(reader *r, whirl_section sec, const record *rec) 
 static void record_defaults(whirl_section sec, record *rec) {
   memset(rec, 0, sizeof *rec);
   if (sec == WHIRL_SEC_ROD) rec->rod.divisions = 1;
-  if (sec == WHIRL_SEC_BEARING) rec->bearing.to = WHIRL_GROUND;
+  if (sec == WHIRL_SEC_BEARING) rec->bearing.b.to = WHIRL_GROUND;
   if (sec == WHIRL_SEC_MAGNET) rec->magnet.mb.to = WHIRL_GROUND;
   if (sec == WHIRL_SEC_JOURNAL) rec->journal.jb.to = WHIRL_GROUND;
   if (sec == WHIRL_SEC_MAGCTL) {
     rec->magctl.to = WHIRL_GROUND;
     rec->magctl.eta = 1.0; /* pure PD bearing: no hysteresis states */
     rec->magctl.n = 1.0;
+  }
+}
+
+/* The reader's own arrays of a record (the adders copy them). */
+static void record_release(whirl_section sec, record *rec) {
+  if (sec != WHIRL_SEC_BEARING) return;
+  free(rec->bearing.b.speeds);
+  rec->bearing.b.speeds = NULL;
+  for (int k = 0; k < WHIRL_BRG_NTABLES; k++) {
+    free(rec->bearing.b.table[k]);
+    rec->bearing.b.table[k] = NULL;
   }
 }
 
@@ -1205,14 +1268,18 @@ static whirl_status read_entry(reader *r, const section *s, const ynode *map) {
   if (st != WHIRL_OK) return st;
   for (size_t f = 0; f < s->n_fields; f++) {
     if (vals[f]) {
-      if ((st = read_field(r, &s->fields[f], s->what, vals[f], &rec, slots)) != WHIRL_OK) return st;
+      if ((st = read_field(r, &s->fields[f], s->what, vals[f], &rec, slots)) != WHIRL_OK) goto out;
     } else if (s->fields[f].required) {
-      return FAIL(r, WHIRL_EPARSE, map, "missing required key '%s' in %s", s->fields[f].key, s->what);
+      st = FAIL(r, WHIRL_EPARSE, map, "missing required key '%s' in %s", s->fields[f].key, s->what);
+      goto out;
     }
   }
-  if (s->finish && (st = s->finish(r, map, &rec, slots)) != WHIRL_OK) return st;
-  if ((st = add_record(r, s->sec, &rec)) != WHIRL_OK) return st;
-  return map_push(r, s->sec, slots);
+  if (s->finish && (st = s->finish(r, map, &rec, slots)) != WHIRL_OK) goto out;
+  if ((st = add_record(r, s->sec, &rec)) != WHIRL_OK) goto out;
+  st = map_push(r, s->sec, slots);
+out:
+  record_release(s->sec, &rec);
+  return st;
 }
 
 /* Exactly one of nu and G; G = E / (2 (1 + nu)) for an isotropic solid. */
@@ -1348,6 +1415,36 @@ static whirl_status finish_operating(reader *r, const ynode *map, record *rec, w
   if (slots[WHIRL_OP_SPEED_MIN].line > 0 && slots[WHIRL_OP_SPEED_MAX].line == 0)
     return fail_at(r, WHIRL_EPARSE, slots[WHIRL_OP_SPEED_MIN].line, slots[WHIRL_OP_SPEED_MIN].col,
                    "'speed_min' in operating needs 'speed_max' (the operating speed range)");
+  return WHIRL_OK;
+}
+
+/* Speed tables: every coefficient list needs `speeds` and its length, and
+ * `speeds` needs a list to go with.  The range rules (at least 2 points,
+ * strictly increasing, finite) are validate.c's, shared with programmatic
+ * models. */
+static whirl_status finish_bearing(reader *r, const ynode *map, record *rec, whirl_srcpos *slots) {
+  (void)map;
+  struct bearing_rec *br = &rec->bearing;
+  int any = 0;
+  for (int k = 0; k < WHIRL_BRG_NTABLES; k++) {
+    if (!br->b.table[k]) continue;
+    any = 1;
+    const whirl_srcpos *p = &slots[WHIRL_BRG_KXX + k];
+    if (!br->b.speeds)
+      return fail_at(r, WHIRL_EPARSE, p->line, p->col,
+                     "'%s' in bearing is a table over speed: give 'speeds' (rad/s, or e.g. [1000rpm, 2000rpm]) "
+                     "with as many values",
+                     whirl_bearing_table_name(k));
+    if (br->n_table[k] != br->b.n_speeds)
+      return fail_at(r, WHIRL_EINVAL, p->line, p->col, "'%s' in bearing has %zu values but 'speeds' has %zu",
+                     whirl_bearing_table_name(k), br->n_table[k], br->b.n_speeds);
+  }
+  if (br->b.speeds && br->b.n_speeds == 0)
+    return fail_at(r, WHIRL_EINVAL, slots[WHIRL_BRG_SPEEDS].line, slots[WHIRL_BRG_SPEEDS].col,
+                   "'speeds' in bearing is empty: a table needs at least 2 points");
+  if (br->b.speeds && !any)
+    return fail_at(r, WHIRL_EPARSE, slots[WHIRL_BRG_SPEEDS].line, slots[WHIRL_BRG_SPEEDS].col,
+                   "'speeds' in bearing without a coefficient table: give kxx, ..., cyy as lists over the speeds");
   return WHIRL_OK;
 }
 
@@ -1665,9 +1762,30 @@ static whirl_status path_resolve(const whirl_model *m, const char *path, ptarget
   if (s->single) {
     t->present = (int *)(void *)e; /* `present` is the first member of every mapping section */
   }
+  if (f->kind == F_COEF || f->kind == F_SPEED_LIST) {
+    /* bearing coefficients: a scalar, or entry `sub` of a table over speed */
+    whirl_bearing *b = (whirl_bearing *)(void *)e;
+    double *tab = f->kind == F_SPEED_LIST ? b->speeds : b->n_speeds ? b->table[f->slot - WHIRL_BRG_KXX] : NULL;
+    size_t nt = b->n_speeds;
+    t->kind = P_DOUBLE;
+    if (!tab) {
+      if (f->kind == F_SPEED_LIST)
+        return param_fail(err, path, "this bearing has no speed table: 'speeds' is not given");
+      if (pp.sub >= 0) return param_fail(err, path, "'%s' is a single value here, not a table over speed", f->key);
+      t->addr = e + f->offset;
+      return WHIRL_OK;
+    }
+    if (pp.sub < 0 || (size_t)pp.sub >= nt)
+      return param_fail(err, path, "'%s' is a table of %zu values over speed: write '%s[0]' to '%s[%zu]'", f->key, nt,
+                        f->key, f->key, nt - 1);
+    t->addr = (char *)&tab[pp.sub];
+    return WHIRL_OK;
+  }
   bool list_field = f->kind == F_ENDS;
   if (pp.sub >= 0 && !list_field) return param_fail(err, path, "'%s' is a single value, not a list", f->key);
   switch (f->kind) {
+  case F_COEF:
+  case F_SPEED_LIST: break; /* above */
   case F_NUMBER:
   case F_SPEED: t->kind = P_DOUBLE; break;
   case F_ENDS:

@@ -69,6 +69,7 @@ enum {
   WHIRL_BRG_CTT,
   WHIRL_BRG_KTOR,
   WHIRL_BRG_CTOR,
+  WHIRL_BRG_SPEEDS, /* the `speeds` list of a speed-dependent bearing (a table's slot is its key's) */
   WHIRL_BRG_NSLOTS
 };
 enum { WHIRL_UNB_NODE, WHIRL_UNB_ME, WHIRL_UNB_PHASE, WHIRL_UNB_NSLOTS };

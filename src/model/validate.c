@@ -359,9 +359,51 @@ static whirl_status check_to(const check *c, whirl_section sec, size_t i, int sl
   return WHIRL_OK;
 }
 
+#define WHIRL_BEARING_TABLE_MAX 100000 /* points per speed table */
+
+/* Speed tables (model.h): at least 2 points, speeds finite, >= 0 and
+ * strictly increasing (the interpolant needs distinct abscissae), values
+ * finite.  Positions: the list's key (the element is named in the message). */
+static whirl_status check_bearing_tables(const check *c, size_t i) {
+  const whirl_bearing *b = &c->m->bearings[i];
+  if (b->n_speeds == 0) return WHIRL_OK;
+  if (!b->speeds)
+    return fail(c, WHIRL_SEC_BEARING, i, WHIRL_BRG_SPEEDS, b->pos, "n_speeds = %zu but no 'speeds' array", b->n_speeds);
+  if (b->n_speeds < 2)
+    return fail(c, WHIRL_SEC_BEARING, i, WHIRL_BRG_SPEEDS, b->pos,
+                "'speeds' has 1 point: a table over speed needs at least 2 (or give the coefficients as numbers)");
+  if (b->n_speeds > WHIRL_BEARING_TABLE_MAX)
+    return fail(c, WHIRL_SEC_BEARING, i, WHIRL_BRG_SPEEDS, b->pos, "'speeds' has %zu points, more than %d",
+                b->n_speeds, WHIRL_BEARING_TABLE_MAX);
+  for (size_t k = 0; k < b->n_speeds; k++) {
+    double w = b->speeds[k];
+    if (!isfinite(w) || w < 0.0)
+      return fail(c, WHIRL_SEC_BEARING, i, WHIRL_BRG_SPEEDS, b->pos,
+                  "speeds[%zu] = %g rad/s must be a finite speed >= 0", k, w);
+    if (k > 0 && !(w > b->speeds[k - 1]))
+      return fail(c, WHIRL_SEC_BEARING, i, WHIRL_BRG_SPEEDS, b->pos,
+                  "'speeds' must increase strictly: speeds[%zu] = %g rad/s is not above speeds[%zu] = %g rad/s", k,
+                  w, k - 1, b->speeds[k - 1]);
+  }
+  int any = 0;
+  for (int t = 0; t < WHIRL_BRG_NTABLES; t++) {
+    if (!b->table[t]) continue;
+    any = 1;
+    for (size_t k = 0; k < b->n_speeds; k++)
+      if (!isfinite(b->table[t][k]))
+        return fail(c, WHIRL_SEC_BEARING, i, WHIRL_BRG_KXX + t, b->pos, "%s[%zu] = %g must be a finite number",
+                    whirl_bearing_table_name(t), k, b->table[t][k]);
+  }
+  if (!any)
+    return fail(c, WHIRL_SEC_BEARING, i, WHIRL_BRG_SPEEDS, b->pos,
+                "'speeds' without a coefficient table: give kxx, ..., cyy as lists over the speeds");
+  return WHIRL_OK;
+}
+
 static whirl_status check_bearing(const check *c, size_t i) {
   const whirl_bearing *b = &c->m->bearings[i];
-  return check_to(c, WHIRL_SEC_BEARING, i, WHIRL_BRG_TO, b->node, b->to, b->pos);
+  whirl_status st = check_to(c, WHIRL_SEC_BEARING, i, WHIRL_BRG_TO, b->node, b->to, b->pos);
+  return st ? st : check_bearing_tables(c, i);
 }
 
 #define WHIRL_MAGNET_RINGS_MAX 1000 /* rings per stack */
