@@ -120,6 +120,10 @@ static void eval_point(tran_ctx *c, double t, const double *y, const double *yp)
   }
   if (c->has_base)
     for (int d = 0; d < 6; d++) {
+      if (c->base_amp[d] == 0.0) { /* most runs shake one direction: skip the others' sin/cos */
+        c->ground_q[d] = c->ground_qd[d] = 0.0;
+        continue;
+      }
       double arg = c->base_nu * t + c->base_phase[d];
       c->ground_q[d] = c->base_amp[d] * sin(arg);
       c->ground_qd[d] = c->base_amp[d] * c->base_nu * cos(arg);
