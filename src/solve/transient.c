@@ -180,7 +180,7 @@ static int residual(realtype t, N_Vector yy, N_Vector ypv, N_Vector rr, void *us
   /* force rows: M a + (C + Ω G) u + K q - f = 0 */
   whirl_csc_gemv(&sys->M, 1.0, c->a, 0.0, r);
   whirl_csc_gemv(&sys->C, 1.0, c->u, 1.0, r);
-  if (c->opts->rayleigh_beta > 0.0) whirl_csc_gemv(&sys->K, c->opts->rayleigh_beta, c->u, 1.0, r);
+  if (c->opts->rayleigh_beta > 0.0) whirl_csc_gemv(c->K_beta, c->opts->rayleigh_beta, c->u, 1.0, r);
   if (c->speed != 0.0) whirl_csc_gemv(&sys->G, c->speed, c->u, 1.0, r);
   whirl_csc_gemv(&sys->K, 1.0, y, 1.0, r);
   for (size_t i = 0; i < n; i++) r[i] -= c->f_const[i];
@@ -419,7 +419,7 @@ static void jac_fill(jac_sink *k, double t, const double *y, const double *yp) {
   /* force rows: K q, (C + Ω G) u, M v' */
   put_csc(k, &sys->K, 1.0, 0);
   put_csc(k, &sys->C, 1.0, 1);
-  if (c->opts->rayleigh_beta > 0.0) put_csc(k, &sys->K, c->opts->rayleigh_beta, 1);
+  if (c->opts->rayleigh_beta > 0.0) put_csc(k, c->K_beta, c->opts->rayleigh_beta, 1);
   put_csc(k, &sys->G, k->pat ? 1.0 : W, 1);
   if (sys->M.colptr)
     for (size_t j = 0; j < n; j++) {
@@ -1026,6 +1026,7 @@ whirl_status whirl_transient_solve(const whirl_system *sys0, const whirl_transie
     sys = lin;
   }
   if ((s = setup_ctx(&c, sys, o, err))) goto done;
+  c.K_beta = &sys0->K; /* same live DOFs as the linearised copy */
   if (lin && (s = linear_bias(sys0, lin, q_op, o->speed0, c.f_const, err))) goto done;
 
   /* output times t0 + k dt_out, the last one t_end; one extra slot for an event */
@@ -1121,7 +1122,7 @@ whirl_status whirl_transient_solve(const whirl_system *sys0, const whirl_transie
     double *cdiag = calloc(c.n + 1, sizeof *cdiag);
     if (!cdiag) goto ida_fail;
     for (size_t i = 0; i < c.n; i++)
-      cdiag[i] = fabs(whirl_csc_get(&sys->C, i, i)) + o->rayleigh_beta * fabs(whirl_csc_get(&sys->K, i, i));
+      cdiag[i] = fabs(whirl_csc_get(&sys->C, i, i)) + o->rayleigh_beta * fabs(whirl_csc_get(c.K_beta, i, i));
     if (sys->n_nl) {
       eval_point(&c, o->t0, y0, yp0);
       c.tc.nnz = 0;

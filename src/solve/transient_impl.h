@@ -51,6 +51,8 @@ typedef struct tran_unbalance {
 
 struct tran_ctx {
   const whirl_system *sys;          /* the system integrated (the linearised copy with opts.linearize) */
+  const whirl_csc *K_beta;          /* stiffness Rayleigh β multiplies: the model's own K, without the
+                                       linearised elements (so --linear and nonlinear runs damp alike) */
   const whirl_transient_opts *opts;
   size_t n;                         /* live DOFs */
   size_t n_m;                       /* massive live DOFs (velocity states) */

@@ -300,6 +300,43 @@ static void test_element_outside(void **state) {
   whirl_model_free(md);
 }
 
+/* Rayleigh β multiplies the model's own stiffness in both readings: here
+ * that is the axial and tilt bearing only, so the lateral oscillation on the
+ * magnets stays undamped (closed form: x0 cos ωt, amplitude x0) with and
+ * without opts.linearize.  (Before the linearised run took β times its K
+ * with the magnets' stiffness in it and decayed as exp(-β ω² t / 2), here
+ * by a factor 11 in 0.2 s, while the nonlinear run did not.) */
+static void test_rayleigh_beta_linear_vs_nonlinear(void **state) {
+  (void)state;
+  whirl_model *md = NULL;
+  whirl_system *sys = mass_on_bearing(&md);
+  whirl_error err;
+  assert_int_equal(whirl_nl_magnet_stack_set_table(&sys->nl[0], NULL, NULL, &err), WHIRL_OK); /* direct */
+  const double x0 = 1e-5;
+  double *off = tt_full(sys, 0, WHIRL_DOF_X, x0);
+  whirl_transient_opts o = whirl_transient_opts_default();
+  o.t_end = 0.2;
+  o.dt_out = 1e-4;
+  o.spin = WHIRL_SPIN_PRESCRIBED;
+  o.q_offset = off;
+  o.rayleigh_beta = 1e-3;
+  for (int lin = 0; lin < 2; lin++) {
+    o.linearize = lin;
+    whirl_trajectory *tr = NULL;
+    assert_int_equal(tt_run(sys, &o, &tr), WHIRL_OK);
+    double amp = 0.0; /* over the last 40 ms, > one period 2π/156 s */
+    for (size_t k = 0; k < tr->n_samples; k++)
+      if (tr->t[k] >= o.t_end - 0.04) amp = fmax(amp, fabs(tt_q(tr, k, 0, WHIRL_DOF_X) - tr->q_operating[WHIRL_DOF_X]));
+    printf("  beta = 1 ms, %s: lateral amplitude after 0.2 s %.6g x0 (undamped: 1)\n", lin ? "linearised" : "nonlinear",
+           amp / x0);
+    assert_true(fabs(amp / x0 - 1.0) < 1e-3);
+    whirl_trajectory_free(tr);
+  }
+  free(off);
+  whirl_system_free(sys);
+  whirl_model_free(md);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_table_vs_direct),
@@ -307,6 +344,7 @@ int main(void) {
       cmocka_unit_test(test_table_axis),
       cmocka_unit_test(test_table_outside_and_errors),
       cmocka_unit_test(test_element_outside),
+      cmocka_unit_test(test_rayleigh_beta_linear_vs_nonlinear),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
