@@ -533,7 +533,7 @@ static double elem_margin(const void *params, const whirl_nl_point *x, const cha
   const film_element *p = params;
   double d[2], v[2];
   elem_relative(p, x, d, v);
-  if (what) *what = "oil-film rupture / journal contact: eccentricity ratio reached eps_max";
+  if (what) *what = "oil-film rupture / journal contact: eps reached eps_max" /* fits whirl_event.what[64] */;
   return (p->b.eps_max - hypot(d[0], d[1]) / p->b.c) * p->b.c;
 }
 
