@@ -169,6 +169,10 @@ whirl_status whirl_modal_collapse_rigid(const whirl_modal_problem *p, whirl_moda
     }
   /* nothing numerical to merge: keep the exact basis (whirl_modal_eigs_push_rigid) */
   if (nr == 0 || exact == nr) return WHIRL_OK;
+  /* No rigid motion of K left over: the small eigenvalues are genuine modes
+   * (see modal_impl.h). */
+  size_t allowed = p->n_null > exact ? p->n_null - exact : 0;
+  if (allowed == 0) return WHIRL_OK;
 
   /* Columns Re û, Im û of every unit eigenvector û in the cluster. */
   size_t ncol = 2 * nr, kmin = n < ncol ? n : ncol;
@@ -198,6 +202,7 @@ whirl_status whirl_modal_collapse_rigid(const whirl_modal_problem *p, whirl_moda
   }
   size_t g = 0;
   while (g < kmin && s[g] > WHIRL_MODAL_RIGID_RANK_TOL * s[0]) g++;
+  if (g > exact + allowed) g = exact + allowed; /* the exact zeros are among the columns */
 
   /* Compact the non-rigid pairs to the front, then append the rigid basis
    * (g <= nr, so it fits in the freed slots). */

@@ -143,6 +143,10 @@ typedef struct whirl_modal_problem {
   int symmetric;      /* D = 0 and M, K symmetric to rounding: K φ = ω² M φ applies */
   size_t n_massless;  /* DOFs whose column of M is zero */
   size_t n_rigid;     /* null(K) found from connectivity: columns of rigid */
+  size_t n_null;      /* dimension of null(K̃) found from connectivity (>= n_rigid: the basis
+                         is dropped, n_rigid = 0, when a rigid motion has no mass); the
+                         numerical rigid cluster (whirl_modal_collapse_rigid) never has more
+                         independent motions than n_null minus the exact zeros pushed */
   double *rigid;      /* n x n_rigid, scaled DOFs, M̃-orthonormal (owned) */
 } whirl_modal_problem;
 
@@ -167,7 +171,13 @@ whirl_status whirl_modal_eigs_push_rigid(const whirl_modal_problem *p, whirl_mod
 /* Replace all eigenpairs with |λ| < WHIRL_MODAL_RIGID_REL ω_scale by one pair
  * (λ = 0, real unit u) per independent rigid motion (see
  * WHIRL_MODAL_RIGID_RANK_TOL).  Idempotent; a cluster made only of exact
- * zeros (the deflated null space) is left as it is.  Back ends call it after
+ * zeros (the deflated null space) is left as it is.  Only when K has rigid
+ * motions that were not deflated (p->n_null above the exact zeros in e): a
+ * small |λ| alone proves nothing, because ω_scale is set by the stiffest,
+ * lightest DOFs (a light shaft on soft bearings: ω_scale ~ 1e9 rad/s against
+ * bearing modes at 57 rad/s, tests/unit/test_modal_supported.c), and a supported rotor has no rigid mode
+ * whatever the spread of its spectrum.  At most that many motions are
+ * collapsed.  Back ends call it after
  * whirl_modal_eigs_push_rigid, which merges rigid motions that modal_rigid.c
  * did not find with the deflated ones. */
 whirl_status whirl_modal_collapse_rigid(const whirl_modal_problem *p, whirl_modal_eigs *e);

@@ -207,6 +207,7 @@ whirl_status whirl_modal_rigid_find(whirl_modal_problem *p) {
   size_t n = p->n;
   const whirl_csc *K = &p->K;
   p->n_rigid = 0;
+  p->n_null = 0;
   p->rigid = NULL;
   size_t *parent = malloc(n * sizeof *parent), *start = NULL, *dof = NULL;
   long *pos = malloc(n * sizeof *pos);
@@ -252,6 +253,7 @@ whirl_status whirl_modal_rigid_find(whirl_modal_problem *p) {
     if ((s = component_null(p, dof + start[r], m, pos, R, &k))) goto done;
   }
   s = WHIRL_OK;
+  p->n_null = k;
   if (k == 0) goto done;
 
   /* M̃-orthonormal in the order found: R <- R L⁻ᵀ, Rᵀ M̃ R = L Lᵀ */
