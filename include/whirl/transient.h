@@ -312,6 +312,10 @@ typedef struct whirl_trajectory {
   double *q;             /* n_samples x 6 n_probes: q[k * 6 n_probes + 6 p + d] = DOF d (x, y, z,
                             θx, θy, θz) of probe p at sample k [m, rad], absolute */
   double *qd;            /* same layout, velocities [m/s, rad/s]; NULL unless store_velocity */
+  size_t n_states;       /* internal states of the nonlinear elements (whirl_system_nl_n_states of the
+                            integrated system; 0 for a linearised run) */
+  double *s;             /* n_samples x n_states: s[k * n_states + j] = state j at sample k, element
+                            order [the states' units, e.g. N for Bouc-Wen]; NULL when n_states == 0 */
   double *phi;           /* n_samples spin angle [rad] */
   double *speed;         /* n_samples spin speed Ω [rad/s] */
   double *q_operating;   /* 6 n_probes: the operating point (q_init or the static solution) at the

@@ -19,18 +19,22 @@
  * oscillator it is the decay rate -ζ ω_n of the free response (tested).
  *
  * Each segment is a fresh transient run from the end state of the previous
- * one (the trajectory records all nodes with velocities, so the state is
- * complete); internal element states (Bouc-Wen) are not recorded by the
- * trajectory, so models with them are refused. */
+ * one (the trajectory records all nodes with velocities and the elements'
+ * internal states, so the state is complete).  Internal states (Bouc-Wen
+ * forces) carry over unperturbed and do not enter the distance: its units
+ * are those of the mechanical state, and a hysteretic force that diverges
+ * does so through the displacements it drives. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "whirl/sweep.h"
 
-/* End state of tr (all nodes, with velocities) into q, qd (n_full). */
-static void end_state(const whirl_trajectory *tr, size_t n_full, double *q, double *qd) {
+/* End state of tr (all nodes, with velocities) into q, qd (n_full) and
+ * its internal states into s (tr->n_states). */
+static void end_state(const whirl_trajectory *tr, size_t n_full, double *q, double *qd, double *s) {
   size_t last = tr->n_samples - 1, w = 6 * tr->n_probes;
+  for (size_t j = 0; j < tr->n_states; j++) s[j] = tr->s[last * tr->n_states + j];
   memset(q, 0, n_full * sizeof *q);
   memset(qd, 0, n_full * sizeof *qd);
   for (size_t p = 0; p < tr->n_probes; p++)
@@ -74,15 +78,12 @@ whirl_status whirl_lyapunov_largest(const whirl_system *sys, const whirl_transie
   if (!sys || !opts || !lambda) return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "lyapunov: NULL argument");
   if (!(tau > 0.0) || !isfinite(tau) || !(d0 > 0.0) || !isfinite(d0))
     return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "lyapunov: segment length and d0 must be > 0");
-  if (whirl_system_nl_n_states(sys) > 0)
-    return whirl_error_set(err, WHIRL_EUNSUPPORTED, NULL, 0, 0,
-                           "lyapunov: the model's elements have internal states (hysteresis), which a "
-                           "segment restart cannot carry over");
   if (sys->n == 0) return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "lyapunov: no live DOFs");
-  size_t nf = sys->n_full;
-  double *buf = calloc(4 * nf, sizeof *buf);
+  size_t nf = sys->n_full, ns = whirl_system_nl_n_states(sys);
+  double *buf = calloc(4 * nf + 2 * ns + 1, sizeof *buf);
   if (!buf) return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "lyapunov: out of memory");
   double *q1 = buf, *v1 = buf + nf, *q2 = buf + 2 * nf, *v2 = buf + 3 * nf;
+  double *s1 = buf + 4 * nf, *s2 = s1 + ns; /* internal states of the two runs */
   /* companion direction: the first recorded probe's x (else the first live DOF) */
   size_t dir = sys->full_of_live[0];
   if (opts->probes && opts->n_probes && whirl_system_dof(sys, opts->probes[0], WHIRL_DOF_X) >= 0)
@@ -110,6 +111,7 @@ whirl_status whirl_lyapunov_largest(const whirl_system *sys, const whirl_transie
       o.q_init = q1;
       o.qd_init = v1;
       o.q_offset = NULL;
+      if (ns) o.s_init = s1;
     }
     s = whirl_transient_solve(sys, &o, &tr1, err);
     if (!s && first) {
@@ -121,12 +123,14 @@ whirl_status whirl_lyapunov_largest(const whirl_system *sys, const whirl_transie
         }
       dseg = fmax(d0, LYAP_REL_D0 * state_norm(sys, q2, v2));
       q2[dir] += dseg;
+      for (size_t j = 0; j < ns && j < tr1->n_states; j++) s2[j] = tr1->s[j];
     }
     if (!s) {
       nsteps += tr1->stats.n_steps;
       o.q_init = q2;
       o.qd_init = v2;
       o.q_offset = NULL;
+      if (ns) o.s_init = s2;
       s = whirl_transient_solve(sys, &o, &tr2, err);
       if (!s) nsteps += tr2->stats.n_steps;
     }
@@ -136,8 +140,8 @@ whirl_status whirl_lyapunov_largest(const whirl_system *sys, const whirl_transie
       break; /* λ stays NaN: the motion ended at an event */
     }
     if (!s) {
-      end_state(tr1, nf, q1, v1);
-      end_state(tr2, nf, q2, v2);
+      end_state(tr1, nf, q1, v1, s1);
+      end_state(tr2, nf, q2, v2, s2);
       phi = tr1->phi[tr1->n_samples - 1];
       speed = tr1->speed[tr1->n_samples - 1];
     }
@@ -158,6 +162,7 @@ whirl_status whirl_lyapunov_largest(const whirl_system *sys, const whirl_transie
       q2[f] = q1[f] + dnext * (q2[f] - q1[f]) / d;
       v2[f] = v1[f] + dnext * (v2[f] - v1[f]) / d;
     }
+    for (size_t j = 0; j < ns; j++) s2[j] = s1[j] + dnext * (s2[j] - s1[j]) / d; /* same contraction */
     dseg = dnext;
     t = t_next;
     first = 0;

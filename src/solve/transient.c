@@ -868,6 +868,7 @@ void whirl_trajectory_free(whirl_trajectory *tr) {
   free(tr->probe_z);
   free(tr->q);
   free(tr->qd);
+  free(tr->s);
   free(tr->phi);
   free(tr->speed);
   free(tr->q_operating);
@@ -883,7 +884,7 @@ long whirl_trajectory_probe(const whirl_trajectory *tr, size_t fe_node) {
 static whirl_status trajectory_new(const whirl_system *sys, const whirl_transient_opts *o, size_t cap,
                                    const double *q_op, whirl_trajectory **out, whirl_error *err) {
   size_t np = o->n_probes ? o->n_probes : sys->n_nodes, w = 6 * np;
-  double values = (double)cap * (double)(w * (o->store_velocity ? 2 : 1) + 3);
+  double values = (double)cap * (double)(w * (o->store_velocity ? 2 : 1) + 3 + whirl_system_nl_n_states(sys));
   if (values > (double)WHIRL_TRANSIENT_MAX_VALUES)
     return whirl_error_set(err, WHIRL_ELIMIT, NULL, 0, 0,
                            "transient: %zu samples of %zu probes would store %.3g values (limit %zu): "
@@ -901,8 +902,10 @@ static whirl_status trajectory_new(const whirl_system *sys, const whirl_transien
   tr->speed = malloc(cap * sizeof *tr->speed);
   tr->q = malloc(cap * w * sizeof *tr->q);
   if (o->store_velocity) tr->qd = malloc(cap * w * sizeof *tr->qd);
+  tr->n_states = whirl_system_nl_n_states(sys); /* hysteresis loops, restarts (Lyapunov segments) */
+  if (tr->n_states) tr->s = malloc(cap * tr->n_states * sizeof *tr->s);
   if (!tr->probe || !tr->probe_label || !tr->probe_z || !tr->q_operating || !tr->t || !tr->phi || !tr->speed ||
-      !tr->q || (o->store_velocity && !tr->qd)) {
+      !tr->q || (o->store_velocity && !tr->qd) || (tr->n_states && !tr->s)) {
     whirl_trajectory_free(tr);
     return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "transient: out of memory for %zu samples", cap);
   }
@@ -924,6 +927,7 @@ static void record(tran_ctx *c, whirl_trajectory *tr, double t, const double *y,
   tr->t[k] = t;
   tr->phi[k] = c->phi;
   tr->speed[k] = c->speed;
+  for (size_t j = 0; j < tr->n_states && j < c->n_s; j++) tr->s[k * tr->n_states + j] = y[c->i_s + j];
   for (size_t p = 0; p < tr->n_probes; p++)
     for (int d = 0; d < 6; d++) {
       size_t li[2];

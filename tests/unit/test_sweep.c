@@ -154,6 +154,57 @@ static void test_lyapunov_linear(void **state) {
   whirl_model_free(md);
 }
 
+/* Internal element states carried across the Lyapunov segments.  A unit
+ * mass under a magnetic control with a Bouc-Wen part that is a pure
+ * integrator (beta = sigma = 0: z' = kz u'), f = -kd u' - eta kp u - (1 -
+ * eta) z, is the linear system (u, u', z) with eigenvalues
+ * {0, roots of s² + kd s + (eta kp + (1 - eta) kz)} = {0, -1, -3} for kd = 4,
+ * eta kp = 2, (1 - eta) kz = 1: z - kz u is conserved, so a perturbation of u
+ * alone keeps a constant part along the neutral direction and the largest
+ * exponent is exactly 0.  Were the states reset at each restart (both runs
+ * z = 0), the neutral part would be lost and the estimate fall below 0
+ * (measured: -0.14 with the restart states dropped). */
+static void test_lyapunov_states(void **state) {
+  (void)state;
+  whirl_model *md = whirl_model_new("sweep-test-states");
+  whirl_node nd = {.id = 1, .z = 0.0};
+  whirl_mass ms = {.node = 0, .m = 1.0};
+  whirl_bearing b = {.node = 0, .to = WHIRL_GROUND, .kzz = 4.0};
+  whirl_magnetic_control mc = {.node = 0, .to = WHIRL_GROUND, .kp = 4.0, .kd = 4.0, .eta = 0.5, .kz = 2.0,
+                               .beta = 0.0, .sigma = 0.0, .n = 1.0};
+  whirl_model_add_node(md, &nd, NULL);
+  whirl_model_add_mass(md, &ms, NULL);
+  whirl_model_add_bearing(md, &b, NULL);
+  whirl_model_add_magnetic_control(md, &mc, NULL);
+  md->base_motion.present = 1; /* amplitude 0: only its period sets the segments */
+  md->base_motion.freq = OSC_NU;
+  whirl_error err;
+  assert_int_equal(whirl_model_validate(md, &err), WHIRL_OK);
+  whirl_system *sys = NULL;
+  assert_int_equal(whirl_system_assemble(md, &sys, &err), WHIRL_OK);
+  assert_int_equal(whirl_system_nl_n_states(sys), 2);
+  double *off = calloc(sys->n_full, sizeof *off);
+  off[WHIRL_DOF_Y] = 1e-3;
+  whirl_sweep_opts o = bif_opts(1);
+  o.t_end = 200.0;
+  o.discard = 0.5;
+  o.q_offset = off;
+  o.lyapunov_every = 1;
+  o.lyap_d0 = 1e-7;
+  o.rtol = 1e-8;
+  whirl_sweep *sw = run(md, &o);
+  double lam = sw->pt[0].lyapunov;
+  /* the decaying parts (e^{-t}) are below 1e-40 after the discarded 100 s;
+   * what is left is integration error, rtol per segment over ~16 s segments */
+  printf("lyapunov with Bouc-Wen states: %.3e (exact 0; dropping the states gives < 0)\n", lam);
+  assert_true(isfinite(lam));
+  assert_true(fabs(lam) <= 1e-4);
+  whirl_sweep_free(sw);
+  free(off);
+  whirl_system_free(sys);
+  whirl_model_free(md);
+}
+
 /* The criterion itself on hand-made pairs. */
 static void test_wandering_criterion(void **state) {
   (void)state;
@@ -301,7 +352,7 @@ static void test_bad_options(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_bifurcation_linear), cmocka_unit_test(test_lyapunov_linear),
+      cmocka_unit_test(test_bifurcation_linear), cmocka_unit_test(test_lyapunov_linear), cmocka_unit_test(test_lyapunov_states),
       cmocka_unit_test(test_wandering_criterion), cmocka_unit_test(test_chaos_linear_regular),
       cmocka_unit_test(test_threads_identity),   cmocka_unit_test(test_bad_options),
   };
