@@ -6,6 +6,7 @@
 #include "cli/cli_impl.h"
 #include "whirl/io.h"
 #include "whirl/static.h"
+#include "whirl/units.h"
 
 static int option_index(const cli_command *cmd, const char *name, size_t len) {
   for (int i = 0; cmd->options[i].name; i++)
@@ -94,8 +95,19 @@ double cli_operating_speed(const whirl_model *model) {
   return model && model->operating.present ? model->operating.speed : 0.0;
 }
 
+void cli_warn_bearing_range(const whirl_system *sys, const char *what, double lo_speed, double hi_speed) {
+  double lo, hi;
+  size_t n = whirl_system_speed_range(sys, &lo, &hi);
+  if (n == 0 || (lo_speed >= lo && hi_speed <= hi)) return;
+  fprintf(stderr,
+          "whirl: warning: %s reaches outside %.6g..%.6g rad/s (%.6g..%.6g rpm), where the bearing tables have "
+          "data: their end values are held there\n",
+          what, lo, hi, lo / WHIRL_RPM_TO_RAD_S, hi / WHIRL_RPM_TO_RAD_S);
+}
+
 int cli_linearize(const char *path, whirl_system **sys, double speed, double **q0, int quiet) {
   if (q0) *q0 = NULL;
+  whirl_system_set_speed(*sys, speed); /* speed-dependent bearings: K, C at this speed */
   if ((*sys)->n_nl == 0) return WHIRL_EXIT_OK;
   whirl_error err;
   whirl_error_clear(&err);

@@ -55,6 +55,10 @@ int cli_load_system(const char *path, whirl_model **model, whirl_system **sys);
  * goes to *q0 (n_full, malloc'd) when q0 is non-NULL.  For the linear
  * analyses: modal, Campbell, unbalance. */
 int cli_linearize(const char *path, whirl_system **sys, double speed, double **q0, int quiet);
+/* A warning on stderr when [lo_speed, hi_speed] [rad/s] leaves the range
+ * where every speed-dependent bearing table has data (`what` names the
+ * speed or range, e.g. "the speed"); silent without tables. */
+void cli_warn_bearing_range(const whirl_system *sys, const char *what, double lo_speed, double hi_speed);
 /* The model's nominal spin speed (operating.speed) [rad/s], 0 when not given. */
 double cli_operating_speed(const whirl_model *model);
 /* Write `text` to `path` atomically (creating parent directories), or to

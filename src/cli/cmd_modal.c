@@ -86,6 +86,7 @@ static int run_modal(const cli_command *cmd, const cli_args *args) {
     whirl_model_free(model);
     return rc;
   }
+  cli_warn_bearing_range(sys, "the speed", opts.speed, opts.speed);
   whirl_modes *modes = NULL;
   char *json = NULL, *shapes = NULL;
   if (whirl_modal_solve(sys, &opts, &modes, &err) != WHIRL_OK) {

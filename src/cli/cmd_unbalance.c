@@ -13,7 +13,8 @@
 static const cli_option unbalance_options[] = {
     {"speeds", 1, "speed sweep: START:STOP:COUNT (0:12000rpm:501) or a list (1000rpm,2000rpm); required"},
     {"probe", 1, "node id(s) whose response is reported, comma-separated (default: the unbalance nodes)"},
-    {"operating", 1, "operating speed range MIN:MAX (3000rpm:3600rpm) for the API 684 separation margins"},
+    {"operating", 1, "operating speed range MIN:MAX (3000rpm:3600rpm) for the API 684 separation margins "
+                     "(default: the model's operating speed_min:speed_max)"},
     {"shape-at", 1, "speed of the deflected shape, bending moment and shear force (e.g. 3000rpm)"},
     {"amplitude", 1, "amplitude convention of all outputs: 0-pk (default) or pk-pk"},
     {"method", 1, "linear solver: auto (default), dense (LAPACK) or sparse (UMFPACK)"},
@@ -264,6 +265,14 @@ done_args:
   char *json = NULL, *csv = NULL;
   if ((rc = cli_load_system(path, &model, &sys))) goto done;
   if ((rc = cli_linearize(path, &sys, cli_operating_speed(model), NULL, cli_get(cmd, args, "quiet") != NULL))) goto done;
+  /* the model's operating range is the default of --operating */
+  if (!have_op && model->operating.present && model->operating.speed_min > 0.0 &&
+      model->operating.speed_max > model->operating.speed_min) {
+    op.min = model->operating.speed_min;
+    op.max = model->operating.speed_max;
+    have_op = 1;
+  }
+  cli_warn_bearing_range(sys, "--speeds", speeds[0], speeds[n_speeds - 1]);
   if (model->n_unbalances == 0) {
     fprintf(stderr, "whirl unbalance: %s has no unbalance (add an 'unbalance:' entry)\n", path);
     rc = WHIRL_EXIT_FAIL;

@@ -221,16 +221,27 @@ static int cmp_rank(const void *x, const void *y) {
 /* Solve at p->speed and fill the point; shapes are stored scaled by
  * weight[i] = sqrt(M_ii) (see campbell_impl.h).  Errors go into p->status /
  * p->err. */
-static void solve_point(const whirl_system *sys, const double *weight, size_t n_solve, size_t n_want,
+static void solve_point(const whirl_system *sys_shared, const double *weight, size_t n_solve, size_t n_want,
                         whirl_modal_method method, campbell_pt *p, size_t *n_circular) {
   whirl_modal_opts mo = {.speed = p->speed, .n_modes = n_solve, .method = method, .shift = 0.0};
   whirl_modes *m = NULL;
   whirl_error_clear(&p->err);
+  /* This thread's view of the system at p->speed: speed-dependent bearing
+   * K, C (system.h); a plain struct copy when nothing depends on speed. */
+  whirl_system_view view;
+  if (whirl_system_view_at_speed(sys_shared, p->speed, &view)) {
+    p->status = whirl_error_set(&p->err, WHIRL_ENOMEM, NULL, 0, 0, "campbell: out of memory");
+    return;
+  }
+  const whirl_system *sys = &view.sys;
   /* whirl_modal_solve is reentrant: it serialises the ARPACK runs (Fortran
    * SAVE state) itself and lets factorisations and post-processing of
    * different speeds overlap (include/whirl/modal.h). */
   p->status = whirl_modal_solve(sys, &mo, &m, &p->err);
-  if (p->status) return;
+  if (p->status) {
+    whirl_system_view_free(&view);
+    return;
+  }
   size_t n = m->n_modes, nd = sys->n, nf = m->n_full;
   p->n = n;
   p->stats = m->stats;
@@ -291,6 +302,7 @@ done:
   free(e);
   free(key);
   whirl_modes_free(m);
+  whirl_system_view_free(&view);
 }
 
 /* Solve points pts[0..n) in parallel. */

@@ -193,15 +193,19 @@ done:
   return s;
 }
 
-/* D(Ω) on A's pattern. */
-static void plan_values(const resp_plan *p, double w, double complex *val) {
+/* D(Ω) on A's pattern.  kc (may be NULL: the system's values) holds the
+ * values of K then C at this speed (speed-dependent bearings, system.h). */
+static void plan_values(const resp_plan *p, double w, double complex *val, const double *kc) {
   memset(val, 0, p->nnz * sizeof *val);
   for (int k = 0; k < N_MAT; k++) {
     const whirl_csc *a = sys_matrix(p->sys, k);
     double complex c = matrix_coef(k, w);
     size_t nz = whirl_csc_nnz(a);
+    const double *av = a->val;
+    if (kc && k == MAT_K) av = kc;
+    if (kc && k == MAT_C) av = kc + whirl_csc_nnz(&p->sys->K);
     for (size_t q = 0; q < nz; q++)
-      if (p->map[k][q] >= 0) val[p->map[k][q]] += c * a->val[q];
+      if (p->map[k][q] >= 0) val[p->map[k][q]] += c * av[q];
   }
 }
 
@@ -225,7 +229,7 @@ static whirl_status plan_init(resp_plan *p, const whirl_system *sys, const unsig
     plan_free(p);
     return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "out of memory planning the response solve");
   }
-  plan_values(p, w_symbolic, val);
+  plan_values(p, w_symbolic, val, NULL);
   umfpack_zl_defaults(p->control);
   p->control[UMFPACK_IRSTEP] = 0; /* refinement is done in plan_solve when needed */
   double info[UMFPACK_INFO];
@@ -251,6 +255,8 @@ typedef struct resp_work {
   double complex *dx;    /* m: refinement correction */
   double complex *dense; /* m x m (dense path) */
   lapack_int *ipiv;      /* m (dense path) */
+  double *kc;            /* nnz(K) + nnz(C): K and C at the current speed when the bearings
+                            depend on speed (whirl_system_speed_values), else NULL */
 } resp_work;
 
 static void work_free(resp_work *w) {
@@ -262,6 +268,7 @@ static void work_free(resp_work *w) {
   free(w->dx);
   free(w->dense);
   free(w->ipiv);
+  free(w->kc);
   memset(w, 0, sizeof *w);
 }
 
@@ -275,6 +282,14 @@ static int work_init(resp_work *w, const resp_plan *p) {
   w->dqabs = malloc(m * sizeof *w->dqabs);
   w->dx = malloc(m * sizeof *w->dx);
   int ok = w->val && w->f && w->q && w->dq && w->dqabs && w->dx;
+  if (ok && whirl_system_speed_dependent(p->sys)) {
+    size_t nk = whirl_csc_nnz(&p->sys->K), nc = whirl_csc_nnz(&p->sys->C);
+    ok = (w->kc = malloc((nk + nc ? nk + nc : 1) * sizeof *w->kc)) != NULL;
+    if (ok) {
+      if (nk) memcpy(w->kc, p->sys->K.val, nk * sizeof *w->kc);
+      if (nc) memcpy(w->kc + nk, p->sys->C.val, nc * sizeof *w->kc);
+    }
+  }
   if (ok && p->method == WHIRL_RESPONSE_DENSE) {
     w->dense = malloc(m * m * sizeof *w->dense);
     w->ipiv = malloc(m * sizeof *w->ipiv);
@@ -324,7 +339,9 @@ static solve_info plan_solve(const resp_plan *p, resp_work *w, double speed) {
   solve_info si = {WHIRL_OK, 0, 0.0, 1.0};
   size_t m = p->m;
   if (m == 0) return si;
-  plan_values(p, speed, w->val);
+  if (w->kc) /* bearing coefficients at this speed, per thread */
+    whirl_system_speed_values(p->sys, speed, w->kc, w->kc + whirl_csc_nnz(&p->sys->K));
+  plan_values(p, speed, w->val, w->kc);
   if (p->method == WHIRL_RESPONSE_DENSE) {
     memset(w->dense, 0, m * m * sizeof *w->dense);
     for (size_t j = 0; j < m; j++)

@@ -80,6 +80,8 @@ static void ctx_free(tran_ctx *c) {
   free(c->sd1);
   free(c->sbuf);
   free(c->root_elem);
+  free(c->kc);
+  free(c->spd_rows);
   whirl_triplets_free(&c->tk);
   whirl_triplets_free(&c->tc);
   whirl_csc_free(&c->pattern);
@@ -128,6 +130,8 @@ static void eval_point(tran_ctx *c, double t, const double *y, const double *yp)
       c->ground_q[d] = c->base_amp[d] * sin(arg);
       c->ground_qd[d] = c->base_amp[d] * c->base_nu * cos(arg);
     }
+  /* bearing coefficients at the current spin speed (only their entries are rewritten) */
+  if (c->spd) whirl_system_speed_values(c->sys, c->speed, c->K.val, c->C.val);
   if (c->sys->n_nl) { /* slave DOFs of rigid links included: elements there read them */
     whirl_system_expand(c->sys, y, c->qf);
     whirl_system_expand(c->sys, c->u, c->qdf);
@@ -179,10 +183,10 @@ static int residual(realtype t, N_Vector yy, N_Vector ypv, N_Vector rr, void *us
 
   /* force rows: M a + (C + Ω G) u + K q - f = 0 */
   whirl_csc_gemv(&sys->M, 1.0, c->a, 0.0, r);
-  whirl_csc_gemv(&sys->C, 1.0, c->u, 1.0, r);
+  whirl_csc_gemv(&c->C, 1.0, c->u, 1.0, r);
   if (c->opts->rayleigh_beta > 0.0) whirl_csc_gemv(c->K_beta, c->opts->rayleigh_beta, c->u, 1.0, r);
   if (c->speed != 0.0) whirl_csc_gemv(&sys->G, c->speed, c->u, 1.0, r);
-  whirl_csc_gemv(&sys->K, 1.0, y, 1.0, r);
+  whirl_csc_gemv(&c->K, 1.0, y, 1.0, r);
   for (size_t i = 0; i < n; i++) r[i] -= c->f_const[i];
   const double W = c->speed, W2 = W * W, Wd = c->speed_d;
   double coupling = 0.0; /* unbalance reaction torque in the spin equation [N m] */
@@ -417,8 +421,8 @@ static void jac_fill(jac_sink *k, double t, const double *y, const double *yp) {
   const double W = c->speed, Wd = c->speed_d;
 
   /* force rows: K q, (C + Ω G) u, M v' */
-  put_csc(k, &sys->K, 1.0, 0);
-  put_csc(k, &sys->C, 1.0, 1);
+  put_csc(k, &c->K, 1.0, 0);
+  put_csc(k, &c->C, 1.0, 1);
   if (c->opts->rayleigh_beta > 0.0) put_csc(k, c->K_beta, c->opts->rayleigh_beta, 1);
   put_csc(k, &sys->G, k->pat ? 1.0 : W, 1);
   if (sys->M.colptr)
@@ -438,6 +442,14 @@ static void jac_fill(jac_sink *k, double t, const double *y, const double *yp) {
     for (size_t j = 0; j < n; j++)
       for (whirl_index p = sys->G.colptr[j]; p < sys->G.colptr[j + 1]; p++)
         put(k, (size_t)sys->G.rowind[p], c->i_speed, sys->G.val[p] * c->u[j]);
+  /* ... and (dK/dΩ) q + (dC/dΩ) u of speed-dependent bearings (the interpolant's derivative) */
+  if (c->free_spin && c->spd) {
+    memset(c->f1, 0, n * sizeof *c->f1);
+    memset(c->spd_rows, 0, n);
+    whirl_system_speed_dforce(sys, W, k->pat ? NULL : y, k->pat ? NULL : c->u, k->pat ? NULL : c->f1, c->spd_rows);
+    for (size_t i = 0; i < n; i++)
+      if (c->spd_rows[i]) put(k, i, c->i_speed, c->f1[i]);
+  }
   /* unbalance: force rows vs φ, Ω, Ω'; its reaction in the spin row */
   if (c->free_spin)
     for (size_t b = 0; b < c->n_ub; b++) {
@@ -693,7 +705,7 @@ static whirl_status base_matrices(tran_ctx *c, const whirl_transient_base_motion
       return whirl_error_set(err, WHIRL_EINVAL, NULL, br->pos.line, br->pos.col,
                              "transient: base motion: bearing %zu node out of range", k + 1);
     double Kb[36], Cb[36];
-    whirl_fe_bearing(br, Kb, Cb);
+    whirl_fe_bearing_at(br, c->opts->speed0, Kb, Cb); /* speed tables at the initial speed */
     for (int d = 0; d < 6; d++)
       for (int i = 0; i < 6; i++) {
         size_t li[2];
@@ -717,6 +729,20 @@ static whirl_status setup_ctx(tran_ctx *c, const whirl_system *sys, const whirl_
   const size_t n = sys->n;
   c->sys = sys;
   c->opts = o;
+  c->K = sys->K;
+  c->C = sys->C;
+  if ((c->spd = whirl_system_speed_dependent(sys))) {
+    /* own copies of the K and C values, rewritten at each spin speed (eval_point) */
+    size_t nk = whirl_csc_nnz(&sys->K), nc = whirl_csc_nnz(&sys->C);
+    c->kc = malloc((nk + nc + 1) * sizeof *c->kc);
+    c->spd_rows = malloc(n + 1);
+    if (!c->kc || !c->spd_rows) return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "transient: out of memory");
+    if (nk) memcpy(c->kc, sys->K.val, nk * sizeof *c->kc);
+    if (nc) memcpy(c->kc + nk, sys->C.val, nc * sizeof *c->kc);
+    c->K.val = c->kc;
+    c->C.val = c->kc + nk;
+    whirl_system_speed_values(sys, o->speed0, c->K.val, c->C.val);
+  }
   c->n = n;
   c->free_spin = o->spin == WHIRL_SPIN_FREE;
   c->stop_root = -1;
@@ -1012,6 +1038,8 @@ whirl_status whirl_transient_solve(const whirl_system *sys0, const whirl_transie
 
   tran_ctx c;
   memset(&c, 0, sizeof c);
+  whirl_system_view at0;
+  memset(&at0, 0, sizeof at0);
   whirl_system *lin = NULL;
   whirl_trajectory *tr = NULL;
   SUNContext sun = NULL;
@@ -1023,6 +1051,14 @@ whirl_status whirl_transient_solve(const whirl_system *sys0, const whirl_transie
   double *q_op = calloc(sys0->n_full + 1, sizeof *q_op);
   if (!q_op) return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "transient: out of memory");
 
+  /* Speed-dependent bearings: the set-up (operating point, linearisation,
+   * base-motion rows) sees K, C at speed0; the residual updates them to the
+   * current spin speed. */
+  if ((s = whirl_system_view_at_speed(sys0, o->speed0, &at0))) {
+    s = whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "transient: out of memory");
+    goto done;
+  }
+  sys0 = &at0.sys;
   if ((s = operating_point(sys0, o, q_op, err))) goto done;
   const whirl_system *sys = sys0;
   if (o->linearize && sys0->n_nl) {
@@ -1304,5 +1340,6 @@ done:
   free(q_op);
   ctx_free(&c);
   whirl_system_free(lin);
+  whirl_system_view_free(&at0);
   return s;
 }

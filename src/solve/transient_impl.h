@@ -54,6 +54,11 @@ struct tran_ctx {
   const whirl_csc *K_beta;          /* stiffness Rayleigh β multiplies: the model's own K, without the
                                        linearised elements (so --linear and nonlinear runs damp alike) */
   const whirl_transient_opts *opts;
+  int spd;                          /* 1: bearing K, C depend on the spin speed (system.h) */
+  whirl_csc K, C;                   /* K and C used by the residual and Jacobian: sys's pattern; with
+                                       spd, their values (kc, owned) at the current spin speed c->speed */
+  double *kc;                       /* nnz(K) + nnz(C) values when spd, else NULL (K, C = sys's) */
+  unsigned char *spd_rows;          /* n: rows the speed-dependent entries touch (Jacobian Ω column) */
   size_t n;                         /* live DOFs */
   size_t n_m;                       /* massive live DOFs (velocity states) */
   long *vel_of;                     /* n: v index of a live DOF, -1 when massless */
