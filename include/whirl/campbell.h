@@ -138,6 +138,8 @@ typedef struct whirl_campbell {
   size_t n_crossings;
   whirl_campbell_crossing *crossing;
   whirl_campbell_stats stats;
+  double bearing_lo, bearing_hi; /* speed range where the bearing tables have data
+                                    (whirl_system_speed_range) [rad/s]; -HUGE_VAL, HUGE_VAL without tables */
 } whirl_campbell;
 
 whirl_status whirl_campbell_solve(const whirl_system *sys, const whirl_campbell_opts *opts,
@@ -177,6 +179,9 @@ typedef struct whirl_campbell_critical {
   double freq_hz;        /* n Ω_c / 2π [Hz] */
   whirl_whirl_dir whirl; /* whirl of the branch at the nearer bracketing speed */
   whirl_mode_type type;
+  int outside_bearing_data; /* 1: Ω_c lies outside the speed range where every speed-dependent
+                               bearing table has data (whirl_campbell.bearing_lo..hi): the bearing
+                               coefficients there are held end values, the speed is not reliable */
 } whirl_campbell_critical;
 
 /* Intersections of the branches with the lines f = n Ω / 2π for each order,
@@ -185,7 +190,9 @@ typedef struct whirl_campbell_critical {
  * accuracy elsewhere).  Only branches with keep[b] (NULL = all) whose whirl
  * at the intersection is in whirl_mask (bits 1u << whirl_whirl_dir), and only
  * within [speed_min, speed_max] (the computed range when both are 0).  A
- * branch touching the line at a grid point counts once.  Sorted by speed,
+ * branch touching the line at a grid point counts once.  Critical speeds
+ * outside [c->bearing_lo, c->bearing_hi] are kept and flagged
+ * (outside_bearing_data).  Sorted by speed,
  * then order, then branch. *out is malloc'd (NULL when none). */
 whirl_status whirl_campbell_critical_speeds(const whirl_campbell *c, const double *orders,
                                             size_t n_orders, unsigned whirl_mask,

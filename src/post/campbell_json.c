@@ -101,6 +101,7 @@ whirl_status whirl_campbell_to_json(const whirl_campbell *c, const whirl_campbel
     ok = ok && cJSON_AddNumberToObject(o, "order", x->order);
     ok = ok && cJSON_AddStringToObject(o, "whirl", whirl_whirl_name(x->whirl));
     ok = ok && cJSON_AddStringToObject(o, "type", whirl_mode_type_name(x->type));
+    ok = ok && cJSON_AddBoolToObject(o, "outside_bearing_data", x->outside_bearing_data) != NULL;
   }
   cJSON *veer = ok ? cJSON_AddArrayToObject(root, "veerings") : NULL;
   ok = ok && veer;

@@ -972,6 +972,10 @@ whirl_status whirl_campbell_critical_speeds(const whirl_campbell *c, const doubl
     return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "campbell: out of memory");
   }
   if (x.n) qsort(x.list, x.n, sizeof *x.list, cmp_critical);
+  /* a result built by hand (bearing_lo = bearing_hi = 0 from calloc) has no tables */
+  int ranged = c->bearing_lo < c->bearing_hi;
+  for (size_t i = 0; i < x.n; i++)
+    x.list[i].outside_bearing_data = ranged && !(x.list[i].speed >= c->bearing_lo && x.list[i].speed <= c->bearing_hi);
   *out = x.list;
   *n_out = x.n;
   return WHIRL_OK;

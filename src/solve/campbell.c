@@ -449,6 +449,7 @@ whirl_status whirl_campbell_solve(const whirl_system *sys, const whirl_campbell_
   double *weight = malloc(campbell_nz(sys->n) * sizeof *weight);
   if (!c || !batch || !weight) goto nomem;
   for (size_t i = 0; i < sys->n; i++) weight[i] = sqrt(fmax(whirl_csc_get(&sys->M, i, i), 0.0));
+  whirl_system_speed_range(sys, &c->bearing_lo, &c->bearing_hi); /* speed-dependent bearings' data range */
   c->stats.n_user = o->n_speeds;
   c->stats.n_solve = n_solve;
   c->stats.n_dof = sys->n;
