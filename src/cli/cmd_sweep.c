@@ -730,6 +730,9 @@ static int sweep_main(const cli_command *cmd, const cli_args *args, const mpi_in
     goto done;
   }
   if ((v = cli_get(cmd, args, "offset")) && (rc = parse_offsets(v, model, sys, off))) goto done;
+  /* an offset at a rigid link's master moves its slaves with it (the
+   * transient refuses slave entries that are not the master's rigid motion) */
+  whirl_system_fill_dependent(sys, off, 1);
   o.q_offset = off;
   if (whirl_sweep_check(model, &o, &err) || whirl_sweep_new(&o, &sw, &err)) {
     if (!err.file[0] && err.line > 0) snprintf(err.file, sizeof err.file, "%s", path);

@@ -266,6 +266,12 @@ static whirl_status point_setup_make(const sweep_ctx *c, const whirl_sweep_point
   to->phi0 = timed ? speed * to->t0 : o->strobe_phase;
   to->dt_out = ps->Te / k;
   to->t_end = to->t0 + n_per * ps->Te;
+  /* IDA's step floor relative to the excitation period, not to the whole
+   * run (the transient's default 1e-12 (t_end - t0)): a run of many periods
+   * must still resolve the initial layer that the start on the section
+   * excites (seed 002: journal films of ~1e11 N s/m on a 10 kg sleeve, time
+   * constant ~2e-11 s, failed at t = 0 with h = hmin = 2e-11 s in a 20 s run). */
+  to->min_step = 1e-12 * ps->Te;
   ps->t1 = to->t0 + o->discard * (to->t_end - to->t0) - 1e-9 * to->dt_out;
   to->probes = &o->probe;
   to->n_probes = 1;
@@ -397,8 +403,13 @@ whirl_status whirl_sweep_run(const whirl_model *model, const whirl_sweep_opts *o
   if ((s = whirl_system_assemble(model, &shared, err))) return s;
   c.n_full = shared->n_full;
   if (!reassemble) c.shared = shared;
-  if (o->probe >= shared->n_nodes || (whirl_system_dof(shared, o->probe, WHIRL_DOF_X) < 0 &&
-                                      whirl_system_dof(shared, o->probe, WHIRL_DOF_Y) < 0)) {
+  /* a live DOF or a rigid-link slave's (the trajectory records a slave's
+   * rigid-body motion): whirl_system_dof alone refuses slave probes */
+  size_t pl[2];
+  double pc[2];
+  if (o->probe >= shared->n_nodes ||
+      (whirl_system_dof_terms(shared, 6 * o->probe + WHIRL_DOF_X, pl, pc) == 0 &&
+       whirl_system_dof_terms(shared, 6 * o->probe + WHIRL_DOF_Y, pl, pc) == 0)) {
     whirl_system_free(shared);
     return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "sweep: the probe node has no lateral DOFs");
   }
