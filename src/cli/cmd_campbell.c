@@ -129,8 +129,9 @@ static void print_table(const char *path, const whirl_campbell *c, const unsigne
   if (ncr == 0) printf("no critical speeds in the range\n");
   else printf("critical speeds (intersections with the excitation lines):\n");
   for (size_t i = 0; i < ncr; i++)
-    printf("  %12.6g rpm  %10.6g rad/s  %gX  mode %ld  %s %s\n", cr[i].speed / WHIRL_RPM_TO_RAD_S, cr[i].speed,
-           cr[i].order, idx[cr[i].mode], whirl_whirl_name(cr[i].whirl), whirl_mode_type_name(cr[i].type));
+    printf("  %12.6g rpm  %10.6g rad/s  %gX  mode %ld  %s %s%s\n", cr[i].speed / WHIRL_RPM_TO_RAD_S, cr[i].speed,
+           cr[i].order, idx[cr[i].mode], whirl_whirl_name(cr[i].whirl), whirl_mode_type_name(cr[i].type),
+           cr[i].outside_bearing_data ? "  (outside the bearing data: end values held)" : "");
   for (size_t i = 0; i < c->n_veerings; i++) {
     const whirl_campbell_veering *v = &c->veering[i];
     if (idx[v->mode[0]] < 0 || idx[v->mode[1]] < 0) continue;
