@@ -85,6 +85,10 @@ run "$WHIRL" sweep "$M" --kind chaos --param base_motion.y=0:8e-4:6 --t-end 90s 
 [ "$rc" -eq 1 ] && echo "$err" | grep -q "different sweep" ; check "resume refuses another sweep's journal" $?
 
 if command -v mpirun >/dev/null 2>&1; then
+  # Under the sanitizer build LeakSanitizer reports Open MPI's own
+  # allocations (MCA plugins dlclose'd at exit, so no suppression can name
+  # them); leaks of whirl's sweep code are checked by the serial runs above.
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 \
     mpirun -n 2 --oversubscribe "$WHIRL" sweep "$M" "${CHAOS[@]}" --threads 1 --out "$tmp/mpi" \
     >"$tmp/out" 2>"$tmp/err"
