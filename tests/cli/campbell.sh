@@ -40,7 +40,7 @@ near "$f" 112.5395 0.0001 ; check "branch at sqrt(k/m)/2pi = 112.5395 Hz (got $f
 [ "$(echo "$out" | py 'len(d["critical_speeds"])')" = 1 ] ; check "one forward critical speed" $?
 cs=$(echo "$out" | py 'd["critical_speeds"][0]["speed_rpm"]')
 near "$cs" 6752.372 0.001 ; check "critical speed 6752.372 rpm (got $cs)" $?
-[ "$(echo "$out" | py 'sorted(d["critical_speeds"][0].keys())')" = "['freq_hz', 'mode', 'order', 'speed_rad_s', 'speed_rpm', 'type', 'whirl']" ]
+[ "$(echo "$out" | py 'sorted(d["critical_speeds"][0].keys())')" = "['freq_hz', 'mode', 'order', 'outside_bearing_data', 'speed_rad_s', 'speed_rpm', 'type', 'whirl']" ]
 check "critical speed keys" $?
 run "$WHIRL" campbell "$J" --speeds 0:12000rpm:25 --modes 2 --json --backward --orders 1,2 --quiet
 [ "$(echo "$out" | py 'len(d["critical_speeds"])')" = 4 ] ; check "--backward --orders 1,2: four critical speeds" $?
