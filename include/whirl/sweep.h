@@ -103,6 +103,7 @@ typedef struct whirl_sweep_opts {
   double rtol;                   /* transient relative tolerance (0: 1e-6) */
   double atol_q;                 /* absolute tolerance on displacements [m, rad] (0: transient default) */
   double atol_v;                 /* on velocities [m/s, rad/s] (0: transient default) */
+  double atol_s;                 /* on internal element states [their units, e.g. N] (0: transient default) */
   int threads;                   /* OpenMP threads (0: omp_get_max_threads) */
   int rank, n_ranks;             /* compute only points with index % n_ranks == rank (n_ranks 0 or 1: all) */
   const unsigned char *skip;     /* n_points flags: 1 = already done (resume), not computed; may be NULL */
@@ -217,9 +218,19 @@ size_t whirl_poincare_sample(const whirl_trajectory *tr, size_t p, size_t k, dou
 
 /* Wandering-trajectories criterion on two sampled signals a, b (n samples
  * each, the part [t1, T] only): amp = ½ (max a - min a), div = max |a - b|;
- * returns 1 when div > kappa amp.  mean (may be NULL) gets the mean of a. */
-int whirl_chaos_wandering(const double *a, const double *b, size_t n, size_t stride, double kappa, double *amp,
-                          double *div, double *mean);
+ * returns 1 when div > kappa amp and div > noise.  `noise` [signal units] is
+ * the level below which a difference of the two runs is integration error,
+ * not wandering (a coordinate the excitation leaves at rest, |x| ~ atol,
+ * would otherwise be "chaotic" at random); the sweep passes
+ * whirl_chaos_noise_floor.  mean (may be NULL) gets the mean of a. */
+int whirl_chaos_wandering(const double *a, const double *b, size_t n, size_t stride, double kappa, double noise,
+                          double *amp, double *div, double *mean);
+
+/* Noise floor of the difference of two integrated runs of a signal with
+ * midrange-free amplitude amp and mean `mean`: 10 (rtol (|mean| + 2 amp) +
+ * atol) — ten times the local error bound IDA holds each run to (rtol |y| +
+ * atol), with |mean| + 2 amp >= max |a|. */
+double whirl_chaos_noise_floor(double amp, double mean, double rtol, double atol);
 
 /* Largest Lyapunov exponent of the transient problem (sys, opts) by
  * Benettin's renormalisation: segments of length tau [s] from opts->t0 to

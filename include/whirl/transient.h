@@ -132,6 +132,10 @@ typedef enum whirl_transient_ls {
   WHIRL_TRANSIENT_LS_KLU       /* SUNSparseMatrix (CSC) + SUNLinSol_KLU */
 } whirl_transient_ls;
 
+/* Integrator defaults (whirl_transient_opts fields left 0). */
+#define WHIRL_TRANSIENT_DEFAULT_RTOL 1e-6   /* relative tolerance [-] */
+#define WHIRL_TRANSIENT_DEFAULT_ATOL_Q 1e-12 /* on displacements [m, rad] */
+
 #define WHIRL_TRANSIENT_DENSE_MAX 50 /* dense LU O(n^3), its solves O(n^2): KLU wins above ~50 (bench) */
 
 typedef struct whirl_transient_base_motion {

@@ -53,6 +53,9 @@ static const cli_option sweep_options[] = {
     {"samples", 1, "samples per excitation period (default 32)"},
     {"lyapunov", 1, "largest Lyapunov exponent on every K-th value of each parameter (K >= 1; default none)"},
     {"rtol", 1, "relative tolerance of the transient (default 1e-6)"},
+    {"atol", 1, "absolute tolerance on displacements in m or rad (default 1e-12; scale it with the model's "
+                "lengths, e.g. a dimensionless model)"},
+    {"atol-s", 1, "absolute tolerance on internal element states, e.g. Bouc-Wen forces in N (default 1e-9)"},
     {"at", 1, "phase portrait, Poincaré map and spectrum at the grid points nearest to V[,V...] (2-D: V1:V2)"},
     {"out", 1, "output directory (sweep.json, sweep.csv, plots, journal); required"},
     {"resume", 0, "continue a killed sweep from the journal in --out"},
@@ -199,10 +202,11 @@ static int fingerprint(const char *model_path, const whirl_sweep_opts *o, const 
   fclose(f);
   char s[1024];
   int len = snprintf(s, sizeof s, "%d|%s|%.17g|%.17g|%zu|%s|%.17g|%.17g|%zu|%.17g|%.17g|%d|%.17g|%zu|%d|%.17g|%.17g|"
-                     "%.17g|%zu|%.17g|%d|%.17g",
+                     "%.17g|%zu|%.17g|%d|%.17g|%.17g|%.17g",
                      o->kind, o->p1.path, o->p1.from, o->p1.to, o->p1.n, o->p2.path, o->p2.from, o->p2.to, o->p2.n,
                      o->t_end, o->discard, o->samples_per_period, o->strobe_phase, o->probe, (int)o->coord, o->speed,
-                     o->kappa, o->perturb_rel, o->lyapunov_every, o->lyap_d0, o->lyap_periods, o->rtol);
+                     o->kappa, o->perturb_rel, o->lyapunov_every, o->lyap_d0, o->lyap_periods, o->rtol,
+                     o->atol_q, o->atol_s);
   h = fnv(h, s, (size_t)len);
   for (size_t k = 0; k < n_texts; k++) {
     const char *t = texts[k] ? texts[k] : "";
@@ -688,6 +692,14 @@ static int sweep_main(const cli_command *cmd, const cli_args *args, const mpi_in
     fprintf(stderr, "whirl sweep: --rtol: expected a number in (0, 0.1), got '%s'\n", v);
     return WHIRL_EXIT_USAGE;
   }
+  if ((v = cli_get(cmd, args, "atol")) && (parse_number(v, &o.atol_q) || !(o.atol_q > 0 && isfinite(o.atol_q)))) {
+    fprintf(stderr, "whirl sweep: --atol: expected a positive number, got '%s'\n", v);
+    return WHIRL_EXIT_USAGE;
+  }
+  if ((v = cli_get(cmd, args, "atol-s")) && (parse_number(v, &o.atol_s) || !(o.atol_s > 0 && isfinite(o.atol_s)))) {
+    fprintf(stderr, "whirl sweep: --atol-s: expected a positive number, got '%s'\n", v);
+    return WHIRL_EXIT_USAGE;
+  }
   if ((v = cli_get(cmd, args, "threads"))) {
     if (parse_number(v, &num) || num < 1 || num > 1024 || num != floor(num)) {
       fprintf(stderr, "whirl sweep: --threads: expected an integer 1..1024, got '%s'\n", v);
@@ -872,7 +884,7 @@ const cli_command cli_cmd_sweep = {
     "sweep",
     "MODEL --param PATH=FROM:TO:N [--param2 PATH=FROM:TO:N] [--kind bifurcation|chaos] --t-end T "
     "[--discard F] [--probe NODE[:x|y|r]] [--offset NODE:DOF:V] [--speed S] [--kappa K] [--strobe-phase P] "
-    "[--samples N] [--lyapunov K] [--rtol R] [--at V,...] --out DIR [--resume] [--threads N] [--quiet]",
+    "[--samples N] [--lyapunov K] [--rtol R] [--atol A] [--atol-s A] [--at V,...] --out DIR [--resume] [--threads N] [--quiet]",
     "parameter studies of the transient: bifurcation diagrams, chaos maps, Lyapunov exponents",
     "Runs the transient at every value of one parameter (or on a grid of two) with the spin\n"
     "held at --speed.  The excitation is the model's base motion, else its first harmonic\n"

@@ -14,8 +14,8 @@
 
 #include "whirl/sweep.h"
 
-int whirl_chaos_wandering(const double *a, const double *b, size_t n, size_t stride, double kappa, double *amp,
-                          double *div, double *mean) {
+int whirl_chaos_wandering(const double *a, const double *b, size_t n, size_t stride, double kappa, double noise,
+                          double *amp, double *div, double *mean) {
   double lo = INFINITY, hi = -INFINITY, d = 0.0, sum = 0.0;
   if (stride == 0) stride = 1;
   for (size_t k = 0; k < n; k++) {
@@ -29,5 +29,9 @@ int whirl_chaos_wandering(const double *a, const double *b, size_t n, size_t str
   if (amp) *amp = A;
   if (div) *div = b && n ? d : NAN;
   if (mean) *mean = n ? sum / (double)n : NAN;
-  return b && n && d > kappa * A;
+  return b && n && d > kappa * A && d > noise;
+}
+
+double whirl_chaos_noise_floor(double amp, double mean, double rtol, double atol) {
+  return 10.0 * (rtol * (fabs(mean) + 2.0 * amp) + atol);
 }

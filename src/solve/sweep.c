@@ -280,6 +280,7 @@ static whirl_status point_setup_make(const sweep_ctx *c, const whirl_sweep_point
   if (o->rtol > 0) to->rtol = o->rtol;
   if (o->atol_q > 0) to->atol_q = o->atol_q;
   if (o->atol_v > 0) to->atol_v = o->atol_v;
+  if (o->atol_s > 0) to->atol_s = o->atol_s;
   return WHIRL_OK;
 }
 
@@ -322,7 +323,7 @@ static void point_compute(const sweep_ctx *c, size_t idx, whirl_sweep_point *pt,
   size_t k0 = first_kept(tr, ps.t1), n = tr->n_samples - k0;
   if (tr->event.kind != WHIRL_EVENT_NONE && n > 0) n--; /* the event sample is off the grid */
   for (int d = 0; d < 2; d++)
-    whirl_chaos_wandering(coord_ptr(tr, k0, d), NULL, n, 6, 0.0, &pt->amp[d], NULL, &pt->mean[d]);
+    whirl_chaos_wandering(coord_ptr(tr, k0, d), NULL, n, 6, 0.0, 0.0, &pt->amp[d], NULL, &pt->mean[d]);
   size_t k = (size_t)c->sw->samples_per_period;
   size_t ns = whirl_poincare_sample(tr, 0, k, ps.t1, NULL, 0);
   if (ns) {
@@ -354,7 +355,10 @@ static void point_compute(const sweep_ctx *c, size_t idx, whirl_sweep_point *pt,
     pt->chaotic = 0;
     for (int d = 0; d < 2; d++) {
       double amp, mean;
-      if (whirl_chaos_wandering(coord_ptr(tr, k0, d), coord_ptr(tr2, k0, d), nn, 6, c->sw->kappa, &amp,
+      double noise = whirl_chaos_noise_floor(pt->amp[d], pt->mean[d],
+                                             ps.to.rtol > 0 ? ps.to.rtol : WHIRL_TRANSIENT_DEFAULT_RTOL,
+                                             ps.to.atol_q > 0 ? ps.to.atol_q : WHIRL_TRANSIENT_DEFAULT_ATOL_Q);
+      if (whirl_chaos_wandering(coord_ptr(tr, k0, d), coord_ptr(tr2, k0, d), nn, 6, c->sw->kappa, noise, &amp,
                                 &pt->div[d], &mean))
         pt->chaotic |= 1 << d;
     }

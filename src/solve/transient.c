@@ -22,8 +22,8 @@
 #include "solve/transient_impl.h"
 #include "whirl/static.h"
 
-#define DEFAULT_RTOL 1e-6
-#define DEFAULT_ATOL_Q 1e-12
+#define DEFAULT_RTOL WHIRL_TRANSIENT_DEFAULT_RTOL
+#define DEFAULT_ATOL_Q WHIRL_TRANSIENT_DEFAULT_ATOL_Q
 #define DEFAULT_ATOL_V 1e-9
 #define DEFAULT_ATOL_PHI 1e-6
 #define DEFAULT_ATOL_SPEED 1e-6

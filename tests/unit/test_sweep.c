@@ -217,16 +217,32 @@ static void test_wandering_criterion(void **state) {
     c[k] = sin(t + 0.001 * exp(0.4 * t)); /* phase runaway: the pair separates by O(1) */
   }
   double amp, div, mean;
-  assert_int_equal(whirl_chaos_wandering(a, b, N, 1, 0.1, &amp, &div, &mean), 0);
+  assert_int_equal(whirl_chaos_wandering(a, b, N, 1, 0.1, 0.0, &amp, &div, &mean), 0);
   assert_true(fabs(amp - 1.0) < 1e-4);
   assert_true(fabs(div - 1e-3) < 1e-12);
-  assert_int_equal(whirl_chaos_wandering(a, c, N, 1, 0.1, &amp, &div, &mean), 1);
+  assert_int_equal(whirl_chaos_wandering(a, c, N, 1, 0.1, 0.0, &amp, &div, &mean), 1);
   assert_true(div > 0.5);
   /* stride picks every second value */
-  assert_int_equal(whirl_chaos_wandering(a, b, N / 2, 2, 0.1, &amp, &div, NULL), 0);
+  assert_int_equal(whirl_chaos_wandering(a, b, N / 2, 2, 0.1, 0.0, &amp, &div, NULL), 0);
   /* κ A is the threshold: div exactly 1e-3 is not above κ = 1e-3 with A = 1... */
-  assert_int_equal(whirl_chaos_wandering(a, b, N, 1, 2e-3, &amp, &div, NULL), 0);
-  assert_int_equal(whirl_chaos_wandering(a, b, N, 1, 5e-4, &amp, &div, NULL), 1);
+  assert_int_equal(whirl_chaos_wandering(a, b, N, 1, 2e-3, 0.0, &amp, &div, NULL), 0);
+  assert_int_equal(whirl_chaos_wandering(a, b, N, 1, 5e-4, 0.0, &amp, &div, NULL), 1);
+  /* a coordinate left at rest: both runs are integration noise of the size
+   * of atol (1e-12), uncorrelated, so |x - x~| ~ A_x and the bare criterion
+   * calls it chaotic (seen on seed 000's x); the noise floor
+   * 10 (rtol (|mean| + 2 A) + atol) = 1e-11 > 2e-12 does not */
+  double na[N], nb[N];
+  for (int k = 0; k < N; k++) {
+    na[k] = 1e-12 * sin(0.37 * k * k);
+    nb[k] = 1e-12 * cos(0.91 * k * k);
+  }
+  assert_int_equal(whirl_chaos_wandering(na, nb, N, 1, 0.1, 0.0, &amp, &div, &mean), 1);
+  double floor_ = whirl_chaos_noise_floor(amp, mean, 1e-6, 1e-12);
+  assert_true(fabs(floor_ - 10.0 * (1e-6 * (fabs(mean) + 2.0 * amp) + 1e-12)) < 1e-25);
+  assert_int_equal(whirl_chaos_wandering(na, nb, N, 1, 0.1, floor_, &amp, &div, &mean), 0);
+  /* and a real separation of order one is far above any floor */
+  assert_int_equal(whirl_chaos_wandering(a, c, N, 1, 0.1, whirl_chaos_noise_floor(1.0, 0.0, 1e-6, 1e-12), &amp,
+                                         &div, NULL), 1);
 }
 
 static void test_chaos_linear_regular(void **state) {
