@@ -50,10 +50,13 @@
  *     derivatives), torques a 1-D adaptive quadrature of closed-form strip
  *     forces.  Square rings are displaced along x (flat sides facing).
  *
- * Supported motion: rotor translation (dx, dy, dz).  Tilt is not supported
- * (the face pairs must stay parallel); the torque at zero tilt is exact, so
- * the translation-tilt coupling block of the stiffness follows from
- * ∂T/∂u by symmetry of the conservative stiffness matrix. */
+ * Supported motion: rotor translation (dx, dy, dz) in whirl_magnet_stack_eval
+ * (the face pairs stay parallel; the torque at zero tilt is exact).  A
+ * tilted rotor stack (circular model only) is whirl_magnet_stack_eval_tilted
+ * (magnet_tilt.c: the stator field in closed form, Derby & Olbert 2010,
+ * integrated over the tilted rotor faces), and whirl_magnet_stack_stiffness5
+ * gives the rigid 5 x 5 stiffness in (x, y, z, θx, θy) with the tilt
+ * stiffness and the translation-tilt coupling. */
 #ifndef WHIRL_MAGNET_H
 #define WHIRL_MAGNET_H
 
@@ -166,6 +169,57 @@ whirl_status whirl_magnet_stack_force(const whirl_magnet_stack_spec *spec, const
                                       double f[3], double torque[3], whirl_error *err);
 whirl_status whirl_magnet_stack_stiffness(const whirl_magnet_stack_spec *spec,
                                           const double disp[3], double K[9], whirl_error *err);
+
+/* ---- tilt (magnet_tilt.c) ------------------------------------------------ */
+
+/* Force [N] and torque about the rotor-stack centre [N m] on the rotor stack
+ * displaced by disp [m] and then tilted about its centre by the rotation
+ * vector (tilt[0], tilt[1], 0) [rad] (rotation by |θ| about the axis
+ * (θx, θy, 0)/|θ|; |θ| < 0.5).  Circular ring model only (WHIRL_EINVAL for
+ * the square model); accuracy ~spec->rel_tol (at zero tilt it agrees with
+ * whirl_magnet_stack_eval to 1e-9, tests/unit/test_magnet_tilt.c).  Cost:
+ * ~10-50 ms per seed stack (face quadrature, not contour integrals).
+ * WHIRL_EINVAL when a tilted ring could touch the stator. */
+whirl_status whirl_magnet_stack_eval_tilted(const whirl_magnet_stack_spec *spec, const double disp[3],
+                                            const double tilt[2], double f[3], double torque[3],
+                                            whirl_error *err);
+
+/* Rigid stiffness of the rotor stack at displacement disp and zero tilt in
+ * q = (x, y, z, θx, θy): K[5 i + j] = -∂Q_i/∂q_j [N/m, N/rad, N m/m, N m/rad],
+ * Q = (Fx, Fy, Fz, Tx, Ty), positive = restoring.  The translation block is
+ * the analytic K of whirl_magnet_stack_eval; the torque rows' translation
+ * columns are differences of its torque (any ring model); the tilt columns
+ * are differences of whirl_magnet_stack_eval_tilted (circular model; NAN
+ * for the square model).  Both coupling blocks are computed, so the symmetry
+ * K[5 i + 3 + j] = K[5 (3 + j) + i] of a conservative force is a check of
+ * two independent methods.  Differences: 4-point Richardson with steps 1 %
+ * of the radial gap (and that over the lever for the tilt). */
+whirl_status whirl_magnet_stack_stiffness5(const whirl_magnet_stack_spec *spec, const double disp[3],
+                                           double K[25], whirl_error *err);
+
+/* ---- work areas (magnet_work.c) ------------------------------------------ */
+
+/* One range of rotor-stack offsets (the spec's `offset`) where the rotor is
+ * lifted (Fz > 0), axially unstable (K_zz < 0) and radially stable
+ * (K_rr > 0), at zero displacement.  The thesis's stator position is
+ * -offset. */
+typedef struct whirl_magnet_work_range {
+  double lo, hi;            /* offset limits [m] (bisected to 1e-8 m; a scan end when open there) */
+  double peak_offset;       /* where the lift is largest in the range [m] (on the scan grid or a limit) */
+  double peak_fz;           /* that lift [N] */
+  double best_offset;       /* best point [m] (see whirl_magnet_work_areas); NAN when none */
+  double best_fz, best_krr, best_kzz; /* at the best point [N], [N/m], [N/m] */
+} whirl_magnet_work_range;
+
+/* Work areas of `spec` for offsets in [lo, hi] [m], scanned in steps of
+ * `step` [m] (at most 1e6 steps); limits bisected to 1e-8 m.  Best point of
+ * a range: load <= 0: the offset maximising Fz · K_rr (lift and radial
+ * centring together); load > 0 [N]: the offset where Fz = load with the
+ * largest K_rr, NAN if the range never carries it.  Writes up to max ranges
+ * in ascending offset, the total found in *n. */
+whirl_status whirl_magnet_work_areas(const whirl_magnet_stack_spec *spec, double lo, double hi, double step,
+                                     double load, whirl_magnet_work_range *ranges, int max, int *n,
+                                     whirl_error *err);
 
 #ifdef __cplusplus
 }

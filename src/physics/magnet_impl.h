@@ -112,6 +112,18 @@ whirl_status whirl_magnet_gk_integrate(whirl_magnet_vec_fn g, void *ctx, int n,
 void whirl_magnet_accumulate(const whirl_magnet_pair_out *p, double c, double lever,
                              unsigned what, whirl_magnet_eval *ev);
 
+/* One stack's charged faces (ring radii times `scale`), ascending in z, for
+ * n rings of `ring` with the stack centre at height zc: coincident faces
+ * (|dz| <= tol_z) merged, zero-charge faces dropped; returns the count.
+ * bottoms[k] = bottom height of ring k.  faces has room for 2 n
+ * (magnet_stack.c). */
+int whirl_magnet_stack_faces(const whirl_magnet_ring *ring, double scale, int n, double spacing,
+                             double Br, int alternating, double zc, double tol_z,
+                             whirl_magnet_face *faces, double *bottoms);
+
+/* Bulirsch's complete elliptic integral cel(kc, p, c, s) (magnet_tilt.c). */
+double whirl_magnet_cel(double kc, double p, double c, double s);
+
 /* sign(x) as -1, 0, +1. */
 static inline int whirl_magnet_sign(double x) { return (x > 0) - (x < 0); }
 

@@ -187,9 +187,9 @@ whirl_status whirl_magnet_square_equivalent(const whirl_magnet_ring *ring, doubl
 /* One stack's charged faces, ascending in z, coincident faces merged and
  * zero-charge faces dropped; returns the count.  bottoms[k] = bottom height
  * of ring k.  faces has room for 2 n. */
-static int stack_faces(const whirl_magnet_ring *ring, double scale, int n, double spacing,
-                       double Br, int alternating, double zc, double tol_z,
-                       whirl_magnet_face *faces, double *bottoms) {
+int whirl_magnet_stack_faces(const whirl_magnet_ring *ring, double scale, int n, double spacing,
+                             double Br, int alternating, double zc, double tol_z,
+                             whirl_magnet_face *faces, double *bottoms) {
   double pitch = ring->h + spacing, H = n * ring->h + (n - 1) * spacing;
   double z0 = zc - 0.5 * H;
   int m = 0;
@@ -261,10 +261,10 @@ whirl_status whirl_magnet_stack_eval(const whirl_magnet_stack_spec *spec, const 
     return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "magnet stack: out of memory");
   }
   whirl_magnet_face *fr = fs + 2 * n;
-  int ns = stack_faces(&spec->stator, model->face_scale, n, spec->spacing, spec->Br,
-                       spec->alternating, 0.0, tol_z, fs, bot);
-  int nr = stack_faces(&spec->rotor, model->face_scale, n, spec->spacing, spec->Br,
-                       spec->alternating, zrc, tol_z, fr, bot + n);
+  int ns = whirl_magnet_stack_faces(&spec->stator, model->face_scale, n, spec->spacing, spec->Br,
+                                    spec->alternating, 0.0, tol_z, fs, bot);
+  int nr = whirl_magnet_stack_faces(&spec->rotor, model->face_scale, n, spec->spacing, spec->Br,
+                                    spec->alternating, zrc, tol_z, fr, bot + n);
 
   /* rotor and stator rings may touch but not intersect */
   whirl_status st = WHIRL_OK;

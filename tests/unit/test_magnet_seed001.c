@@ -135,45 +135,17 @@ static void test_thesis_bearings(void **state) {
 
 /* ---- work areas ----------------------------------------------------------- */
 
-/* Offsets in [lo, hi] where the rotor is lifted (Fz > 0), axially unstable
- * (K_zz < 0) and radially stable (K_xx > 0), by a scan in steps of `step`
- * and bisection of every sign change to 1e-8 m.  Writes up to max ranges. */
-typedef struct range {
-  double a, b;   /* [m] */
-  double fmax;   /* largest Fz inside [N] */
-} range;
+/* The work areas come from whirl_magnet_work_areas (magnet_work.c): offsets
+ * in [lo, hi] where the rotor is lifted (Fz > 0), axially unstable
+ * (K_zz < 0) and radially stable (K_xx > 0), scan in steps of `step` and
+ * bisection of every sign change to 1e-8 m. */
+typedef whirl_magnet_work_range range;
 
-static int work_ok(const whirl_magnet_stack_spec *s0, double offset, double *fz) {
-  whirl_magnet_stack_spec s = *s0;
-  s.offset = offset;
-  whirl_magnet_eval e = eval(&s, 0, 0, WHIRL_MAGNET_STIFFNESS);
-  *fz = e.f[2];
-  return e.f[2] > 0.0 && e.K[8] < 0.0 && e.K[0] > 0.0;
-}
-
-static int work_ranges(const whirl_magnet_stack_spec *s, double lo, double hi, double step,
-                       range *r, int max) {
+static int work_ranges(const whirl_magnet_stack_spec *s, double lo, double hi, double step, range *r, int max) {
   int n = 0;
-  double fz, prev = lo;
-  int in = work_ok(s, lo, &fz);
-  if (in) r[0] = (range){lo, lo, fz};
-  for (double x = lo + step; x <= hi + 1e-12; x += step) {
-    int now = work_ok(s, x, &fz);
-    if (now != in) {
-      double a = prev, b = x, f;
-      while (b - a > 1e-8) {
-        double m = 0.5 * (a + b);
-        if (work_ok(s, m, &f) == in) a = m;
-        else b = m;
-      }
-      if (now && n < max) r[n] = (range){0.5 * (a + b), 0.5 * (a + b), fz};
-      if (!now && n < max) r[n++].b = 0.5 * (a + b);
-      in = now;
-    }
-    if (in && n < max && fz > r[n].fmax) r[n].fmax = fz;
-    prev = x;
-  }
-  if (in && n < max) r[n++].b = hi;
+  whirl_error err;
+  assert_int_equal(whirl_magnet_work_areas(s, lo, hi, step, 0.0, r, max, &n, &err), WHIRL_OK);
+  assert_true(n <= max);
   return n;
 }
 
@@ -201,7 +173,7 @@ static void test_work_area(void **state) {
         int k = work_ranges(&s, -10e-3, 10e-3, 0.05e-3, r, 8);
         printf(" %s:", whirl_magnet_ring_model_name(whirl_magnet_ring_models[mi]));
         for (int i = 0; i < k; i++)
-          printf(" [%.3f, %.3f] (max %.1f N)", 1e3 * r[i].a, 1e3 * r[i].b, r[i].fmax);
+          printf(" [%.3f, %.3f] (max %.1f N)", 1e3 * r[i].lo, 1e3 * r[i].hi, r[i].peak_fz);
         if (!alt) {
           /* same direction: one range from coplanar up to the force peak;
            * any other has the rotor stack wholly below the stator stack,
@@ -209,17 +181,17 @@ static void test_work_area(void **state) {
            * unstable, radially stable: a valid but weak far-field range) */
           int near = -1;
           for (int i = 0; i < k; i++) {
-            if (fabs(r[i].a) < 1e-7) near = i;
-            else assert_true(r[i].b < -n * 2e-3);
+            if (fabs(r[i].lo) < 1e-7) near = i;
+            else assert_true(r[i].hi < -n * 2e-3);
           }
           assert_true(near >= 0);
           if (n == 2 && whirl_magnet_ring_models[mi] == whirl_magnet_ring_square)
-            assert_true(fabs(r[near].b - thesis[1]) <= 1e-5);
+            assert_true(fabs(r[near].hi - thesis[1]) <= 1e-5);
         } else if (n == 2 && whirl_magnet_ring_models[mi] == whirl_magnet_ring_square) {
           /* thesis, alternating, 2 pairs: stator at -1.24..0 and 3.94..10 mm */
           assert_int_equal(k, 2);
-          assert_true(fabs(r[0].a + 10e-3) < 1e-9 && fabs(r[0].b + 3.94e-3) <= 1e-5);
-          assert_true(fabs(r[1].a) < 1e-7 && fabs(r[1].b - 1.24e-3) <= 1e-5);
+          assert_true(fabs(r[0].lo + 10e-3) < 1e-9 && fabs(r[0].hi + 3.94e-3) <= 1e-5);
+          assert_true(fabs(r[1].lo) < 1e-7 && fabs(r[1].hi - 1.24e-3) <= 1e-5);
         }
         printf(" |");
       }
