@@ -198,8 +198,11 @@ typedef struct whirl_transient_opts {
   double atol_speed;             /* on the spin speed [rad/s]; 0: 1e-6 */
   double atol_s;                 /* on internal states [their units]; 0: 1e-9 */
   double max_step;               /* largest internal step [s]; 0: no limit */
-  double min_step;               /* smallest internal step [s]; 0: 1e-12 (t_end - t0).  Stops a run
-                                    that creeps towards a state an element refuses */
+  double min_step;               /* smallest internal step [s]; 0: 1e-12 min(t_end - t0, dt_out).  Stops
+                                    a run that creeps towards a state an element refuses.  Relative
+                                    to the output interval, not only the span: a long run of a model
+                                    with a fast initial layer (seed 002: journal films on light
+                                    sleeves, time constant ~2e-11 s) must still resolve it */
   int max_order;                 /* highest BDF order, 1..5; 0: 5.  Orders above 2 are not A-stable: an
                                     undamped model with excited modes far above the resolved ones
                                     (fine shaft meshes) may run faster with 2 */

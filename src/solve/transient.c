@@ -29,7 +29,7 @@
 #define DEFAULT_ATOL_SPEED 1e-6
 #define DEFAULT_ATOL_S 1e-9
 #define DEFAULT_MAX_STEPS 10000000L
-#define DEFAULT_MIN_STEP_REL 1e-12 /* of t_end - t0 */
+#define DEFAULT_MIN_STEP_REL 1e-12 /* of min(t_end - t0, dt_out) */
 
 whirl_transient_opts whirl_transient_opts_default(void) {
   whirl_transient_opts o;
@@ -1221,7 +1221,8 @@ whirl_status whirl_transient_solve(const whirl_system *sys0, const whirl_transie
     goto ida_fail;
   if (o->max_step > 0.0 && IDASetMaxStep(mem, o->max_step)) goto ida_fail;
   if (o->max_order > 0 && IDASetMaxOrd(mem, o->max_order)) goto ida_fail;
-  if (IDASetMinStep(mem, o->min_step > 0.0 ? o->min_step : DEFAULT_MIN_STEP_REL * span)) goto ida_fail;
+  if (IDASetMinStep(mem, o->min_step > 0.0 ? o->min_step : DEFAULT_MIN_STEP_REL * fmin(span, o->dt_out)))
+    goto ida_fail;
   if (c.n_roots) {
     int *dir = malloc(c.n_roots * sizeof *dir);
     if (!dir) goto ida_fail;
