@@ -145,5 +145,11 @@ assert e < 1e-3
 PY
 check "corrected model stays far from rupture (eps << 0.95)" $?
 
+# 5. whirl transient over a long span: its default step floor is relative to
+#    the output interval (it was 1e-12 of the span, 2e-11 s for 20 s, above
+#    the films' initial layer on the sleeves: failed at t = 0)
+run "$WHIRL" transient "$M" --t-end 20s --dt-out 20ms --out "$tmp/tr20" --quiet
+check "whirl transient runs 20 s of the corrected model (exit 0)" $rc
+
 echo "seed002_model: $n_pass passed, $n_fail failed"
 [ "$n_fail" -eq 0 ]
