@@ -239,6 +239,32 @@ typedef struct whirl_operating {
   whirl_srcpos pos;
 } whirl_operating;
 
+/* One entry of the top-level `analyses:` list: a whirl subcommand run on
+ * this model by `whirl run`, with its command-line options written as a
+ * mapping (docs/model-format.md).  The reader keeps option names and values
+ * as text; the CLI checks the names against the command's own option table
+ * and builds the command line from them, so an analysis means exactly what
+ * the equivalent command line means. */
+#define WHIRL_ANALYSIS_MAX 1024        /* analyses per model */
+#define WHIRL_ANALYSIS_OPTIONS_MAX 64  /* options per analysis (no command has half as many) */
+typedef struct whirl_analysis_option {
+  char *key;   /* option name without the leading "--" (owned by the model) */
+  char *value; /* command-line text: the scalar as written, a list joined with ','; for a flag
+                  "true" or "false" (owned by the model) */
+  int flag;    /* 1: written as a boolean (true = give the flag, false = leave it out) */
+  whirl_srcpos key_pos, value_pos;
+} whirl_analysis_option;
+typedef struct whirl_analysis {
+  char name[WHIRL_NAME_MAX];    /* unique, [A-Za-z0-9_-]+; default "<command>-<k>" (k 1-based) */
+  char command[WHIRL_NAME_MAX]; /* one of whirl_analysis_commands[] */
+  size_t n_options;
+  whirl_analysis_option *options; /* in file order (owned by the model) */
+  whirl_srcpos pos, name_pos, command_pos; /* entry, `name` value (entry when defaulted), `command` value */
+} whirl_analysis;
+
+/* The subcommands an analysis may name (those that take a MODEL), NULL-terminated. */
+extern const char *const whirl_analysis_commands[];
+
 typedef struct whirl_model {
   char *source;         /* file name for messages ("<memory>" when built in code) */
   int version;          /* `whirl:` format version */
@@ -272,6 +298,8 @@ typedef struct whirl_model {
   whirl_harmonic_load *harmonic_loads;
   whirl_base_motion base_motion;
   whirl_operating operating;
+  size_t n_analyses;
+  whirl_analysis *analyses;           /* each owns its options[] and their strings */
 } whirl_model;
 
 /* Read and validate a model file.  On failure *out is NULL and err carries
@@ -313,6 +341,13 @@ whirl_status whirl_model_add_harmonic_load(whirl_model *m, const whirl_harmonic_
  * Call whirl_model_validate after setting. */
 whirl_status whirl_model_set_number(whirl_model *m, const char *path, double value, whirl_error *err);
 whirl_status whirl_model_get_number(const whirl_model *m, const char *path, double *value, whirl_error *err);
+
+/* Append a copy of `a` (its options and their strings are copied). */
+whirl_status whirl_model_add_analysis(whirl_model *m, const whirl_analysis *a, size_t *index);
+
+/* The name in names[0..n) closest to `word` within 2 edits (letter case
+ * ignored), or NULL: the "did you mean" of the reader, for the CLI's checks. */
+const char *whirl_closest_name(const char *word, const char *const *names, size_t n);
 
 /* Deep copy (for a sweep's per-thread models); NULL when out of memory. */
 whirl_model *whirl_model_copy(const whirl_model *m);

@@ -124,6 +124,42 @@ whirl_status whirl_model_add_rigid_link(whirl_model *m, const whirl_rigid_link *
   return s;
 }
 
+const char *const whirl_analysis_commands[] = {"modal",     "static",  "campbell", "unbalance", "transient",
+                                               "sweep",     "magnets", "report",   "balance",   NULL};
+
+static void analysis_options_free(whirl_analysis *a) {
+  for (size_t k = 0; k < a->n_options; k++) {
+    free(a->options[k].key);
+    free(a->options[k].value);
+  }
+  free(a->options);
+  a->options = NULL;
+  a->n_options = 0;
+}
+
+whirl_status whirl_model_add_analysis(whirl_model *m, const whirl_analysis *a, size_t *index) {
+  if (!m || !a || (a->n_options && !a->options)) return WHIRL_EINVAL;
+  whirl_analysis copy = *a;
+  copy.n_options = 0;
+  copy.options = calloc(a->n_options ? a->n_options : 1, sizeof *copy.options);
+  if (!copy.options) return WHIRL_ENOMEM;
+  for (size_t k = 0; k < a->n_options; k++) {
+    const whirl_analysis_option *o = &a->options[k];
+    whirl_analysis_option *d = &copy.options[k];
+    *d = *o;
+    d->key = strdup(o->key ? o->key : "");
+    d->value = strdup(o->value ? o->value : "");
+    copy.n_options = k + 1;
+    if (!d->key || !d->value) {
+      analysis_options_free(&copy);
+      return WHIRL_ENOMEM;
+    }
+  }
+  whirl_status s = push((void **)&m->analyses, &m->n_analyses, &copy, sizeof copy, index);
+  if (s) analysis_options_free(&copy);
+  return s;
+}
+
 /* A copy of n items of `size` bytes (NULL for none). */
 static int dup_array(void **dst, const void *src, size_t n, size_t size) {
   *dst = NULL;
@@ -158,6 +194,8 @@ whirl_model *whirl_model_copy(const whirl_model *m) {
   c->magnetic_controls = NULL;
   c->harmonic_loads = NULL;
   c->n_rigid_links = 0;
+  c->analyses = NULL;
+  c->n_analyses = 0;
   int bad = !(c->source = strdup(m->source ? m->source : "<memory>"));
   if (m->title && !(c->title = strdup(m->title))) bad = 1;
   bad |= dup_array((void **)&c->materials, m->materials, m->n_materials, sizeof *m->materials);
@@ -178,6 +216,8 @@ whirl_model *whirl_model_copy(const whirl_model *m) {
                    sizeof *m->harmonic_loads);
   for (size_t i = 0; !bad && i < m->n_rigid_links; i++)
     bad |= whirl_model_add_rigid_link(c, &m->rigid_links[i], NULL) != WHIRL_OK;
+  for (size_t i = 0; !bad && i < m->n_analyses; i++)
+    bad |= whirl_model_add_analysis(c, &m->analyses[i], NULL) != WHIRL_OK;
   if (bad) {
     whirl_model_free(c);
     return NULL;
@@ -210,5 +250,7 @@ void whirl_model_free(whirl_model *m) {
   free(m->rigid_links);
   free(m->magnetic_controls);
   free(m->harmonic_loads);
+  for (size_t i = 0; i < m->n_analyses; i++) analysis_options_free(&m->analyses[i]);
+  free(m->analyses);
   free(m);
 }

@@ -596,6 +596,8 @@ static whirl_status get_numbers(reader *r, const ynode *v, place at, size_t n, b
 /* "did you mean"                                                         */
 /* ====================================================================== */
 
+static const char *word_at(const void *set, size_t i);
+
 /* Optimal-string-alignment (restricted Damerau-Levenshtein) distance,
  * ASCII case-insensitive, capped: returns cap + 1 as soon as it must exceed
  * `cap`.  0 means equal but for letter case. */
@@ -640,6 +642,11 @@ static const char *suggest(const char *word, size_t len, const void *set, size_t
     if (dist < best_d && (dist == 0 || (size_t)dist < (len > nc ? len : nc))) best = c, best_d = dist;
   }
   return best;
+}
+
+const char *whirl_closest_name(const char *word, const char *const *names, size_t n) {
+  if (!word || !names) return NULL;
+  return suggest(word, strlen(word), names, n, word_at);
 }
 
 /* " (did you mean 'x'?)" or "" */
@@ -913,13 +920,13 @@ _Static_assert((int)WHIRL_ROD_NSLOTS <= (int)MAX_SLOTS && (int)WHIRL_LOAD_NSLOTS
 _Static_assert(N_SECTIONS == WHIRL_SEC_COUNT - WHIRL_SEC_MATERIAL, "one row of sections[] per whirl_section");
 
 /* Top-level keys other than the sections. */
-enum { TOP_WHIRL, TOP_TITLE, TOP_GRAVITY, TOP_FIRST_SECTION };
+enum { TOP_WHIRL, TOP_TITLE, TOP_GRAVITY, TOP_ANALYSES, TOP_FIRST_SECTION };
 #define N_TOP (TOP_FIRST_SECTION + N_SECTIONS)
 /* sections[] lists the tables in whirl_section order from WHIRL_SEC_MATERIAL. */
 #define TOP_OF(sec) ((size_t)TOP_FIRST_SECTION + (size_t)((sec)-WHIRL_SEC_MATERIAL))
 static const char *top_key(const void *set, size_t i) {
   (void)set;
-  static const char *const keys[TOP_FIRST_SECTION] = {"whirl", "title", "gravity"};
+  static const char *const keys[TOP_FIRST_SECTION] = {"whirl", "title", "gravity", "analyses"};
   return i < TOP_FIRST_SECTION ? keys[i] : sections[i - TOP_FIRST_SECTION].key;
 }
 static const char *field_key(const void *set, size_t i) { return ((const field *)set)[i].key; }
@@ -1469,6 +1476,193 @@ static whirl_status read_section(reader *r, const section *s, const ynode *list)
 }
 
 /* ====================================================================== */
+/* Stage 2: analyses                                                      */
+/* ====================================================================== */
+
+/* `analyses:` is not a table of numbers: each entry names a command and
+ * carries its command-line options as text, so it has its own reader.  The
+ * rules on the values (known command, name syntax, unique names) are
+ * validate.c's; here only shapes and types. */
+
+static const char *const analysis_keys[] = {"name", "command", "options"};
+enum { AN_NAME, AN_COMMAND, AN_OPTIONS, AN_NKEYS };
+
+static char *dup_text(const char *s, size_t len) {
+  char *d = malloc(len + 1);
+  if (d) memcpy(d, s, len), d[len] = '\0';
+  return d;
+}
+
+/* A name-like string value (command, name) into buf[WHIRL_NAME_MAX]. */
+static whirl_status get_word(reader *r, const ynode *v, place at, char *buf) {
+  const char *s;
+  size_t len;
+  char pb[PLACEBUF];
+  whirl_status st = get_string(r, v, at, &s, &len);
+  if (st != WHIRL_OK) return st;
+  if (len == 0) return FAIL(r, WHIRL_EINVAL, v, "%s is empty", place_str(pb, sizeof pb, at));
+  if (len >= WHIRL_NAME_MAX)
+    return FAIL(r, WHIRL_EINVAL, v, "%s is longer than %d bytes", place_str(pb, sizeof pb, at), WHIRL_NAME_MAX - 1);
+  memcpy(buf, s, len + 1);
+  return WHIRL_OK;
+}
+
+/* The command-line text of one option value: a scalar as written (numbers
+ * keep their spelling: 1e-8 stays 1e-8), a boolean as a flag, a list of
+ * scalars joined with ',' (the CLI's way of giving several values). */
+static whirl_status option_value(reader *r, const ynode *v, place at, whirl_analysis_option *o) {
+  char pb[PLACEBUF];
+  int base;
+  size_t digits;
+  stype t = classify(r, v, &base, &digits);
+  if (t == S_MAP) return type_error(r, v, at, "a value (text, a number, true for a flag, or a list of values)");
+  if (t == S_NULL)
+    return FAIL(r, WHIRL_EPARSE, v, "%s has no value: give one (or true for a flag)", place_str(pb, sizeof pb, at));
+  if (t == S_BOOL) {
+    o->flag = 1;
+    o->value = dup_text(tolower((unsigned char)scalar_text(r, v)[0]) == 't' ? "true" : "false", 5);
+    return o->value ? WHIRL_OK : no_memory(r);
+  }
+  if (t != S_LIST) {
+    if (memchr(scalar_text(r, v), '\0', v->len))
+      return FAIL(r, WHIRL_EPARSE, v, "%s contains a NUL character", place_str(pb, sizeof pb, at));
+    o->value = dup_text(scalar_text(r, v), v->len);
+    return o->value ? WHIRL_OK : no_memory(r);
+  }
+  if (v->len == 0) return FAIL(r, WHIRL_EINVAL, v, "%s is an empty list", place_str(pb, sizeof pb, at));
+  size_t total = 0;
+  for (uint32_t c = v->first; c != YNONE; c = r->doc.nodes[c].next) {
+    const ynode *e = &r->doc.nodes[c];
+    stype te = classify(r, e, &base, &digits);
+    if (te == S_LIST || te == S_MAP || te == S_NULL || te == S_BOOL)
+      return type_error(r, e, at, "text or a number in the list");
+    if (memchr(scalar_text(r, e), '\0', e->len))
+      return FAIL(r, WHIRL_EPARSE, e, "%s contains a NUL character", place_str(pb, sizeof pb, at));
+    total += e->len + 1;
+  }
+  char *buf = malloc(total);
+  if (!buf) return no_memory(r);
+  size_t o2 = 0;
+  for (uint32_t c = v->first; c != YNONE; c = r->doc.nodes[c].next) {
+    const ynode *e = &r->doc.nodes[c];
+    if (o2) buf[o2++] = ',';
+    memcpy(buf + o2, scalar_text(r, e), e->len);
+    o2 += e->len;
+  }
+  buf[o2] = '\0';
+  o->value = buf;
+  return WHIRL_OK;
+}
+
+static void options_free(whirl_analysis_option *opts, size_t n) {
+  for (size_t k = 0; k < n; k++) free(opts[k].key), free(opts[k].value);
+  free(opts);
+}
+
+/* The `options:` mapping of analysis `a` into a->options (malloc'd). */
+static whirl_status read_options(reader *r, const ynode *map, whirl_analysis *a) {
+  char sb[SHOWBUF], what[WHIRL_NAME_MAX + 40];
+  snprintf(what, sizeof what, "the options of analysis '%s'", a->name);
+  if (map->kind != Y_MAP)
+    return type_error(r, map, (place){"options", "analysis"}, "a mapping of option: value (the command's long options without '--')");
+  size_t n = map->len / 2;
+  if (n > WHIRL_ANALYSIS_OPTIONS_MAX)
+    return FAIL(r, WHIRL_ELIMIT, map, "more than %d options in analysis '%s'", WHIRL_ANALYSIS_OPTIONS_MAX, a->name);
+  whirl_analysis_option *opts = calloc(n ? n : 1, sizeof *opts);
+  if (!opts) return no_memory(r);
+  size_t k = 0;
+  whirl_status st = WHIRL_OK;
+  for (uint32_t c = map->first; c != YNONE && st == WHIRL_OK; k++) {
+    const ynode *key = &r->doc.nodes[c];
+    const ynode *val = &r->doc.nodes[key->next];
+    c = val->next;
+    if (key->kind != Y_SCALAR) {
+      st = FAIL(r, WHIRL_EPARSE, key, "option names in analysis '%s' must be plain names, got %s", a->name,
+                key->kind == Y_SEQ ? "a list" : "a mapping");
+      break;
+    }
+    const char *s;
+    size_t len;
+    if ((st = get_string(r, key, (place){"option name", what}, &s, &len)) != WHIRL_OK) break;
+    bool ok = len > 0 && len < WHIRL_NAME_MAX;
+    for (size_t i = 0; ok && i < len; i++) ok = isalnum((unsigned char)s[i]) || s[i] == '-' || s[i] == '_';
+    if (ok && s[0] == '-') {
+      size_t d = 0;
+      while (d < len && s[d] == '-') d++;
+      st = FAIL(r, WHIRL_EPARSE, key, "option '%s' in analysis '%s': write option names without the leading '--' ('%s')",
+                show(sb, sizeof sb, s, len), a->name, d < len ? s + d : "");
+      break;
+    }
+    if (!ok) {
+      st = FAIL(r, WHIRL_EPARSE, key, "'%s' in analysis '%s' is not an option name (letters, digits and '-')",
+                show(sb, sizeof sb, s, len), a->name);
+      break;
+    }
+    for (size_t p = 0; p < k; p++)
+      if (strcmp(opts[p].key, s) == 0) {
+        st = FAIL(r, WHIRL_EPARSE, key, "duplicate option '%s' in analysis '%s' (first given at line %d, column %d)", s,
+                  a->name, opts[p].key_pos.line, opts[p].key_pos.col);
+        break;
+      }
+    if (st != WHIRL_OK) break;
+    opts[k].key_pos = (whirl_srcpos){key->line, key->col};
+    opts[k].value_pos = (whirl_srcpos){val->line, val->col};
+    if (!(opts[k].key = dup_text(s, len))) {
+      st = no_memory(r);
+      break;
+    }
+    char at_key[WHIRL_NAME_MAX];
+    memcpy(at_key, s, len + 1);
+    char pb[PLACEBUF];
+    if (val->kind == Y_SCALAR && classify(r, val, &(int){0}, &(size_t){0}) == S_NULL) /* `speed0:` alone */
+      st = FAIL(r, WHIRL_EPARSE, key, "%s has no value: give one (or true for a flag)",
+                place_str(pb, sizeof pb, (place){at_key, what}));
+    else
+      st = option_value(r, val, (place){at_key, what}, &opts[k]);
+  }
+  if (st != WHIRL_OK) {
+    options_free(opts, n);
+    return st;
+  }
+  a->options = opts;
+  a->n_options = n;
+  return WHIRL_OK;
+}
+
+static whirl_status read_analyses(reader *r, const ynode *list) {
+  if (list->kind != Y_SEQ) return type_error(r, list, (place){"analyses", NULL}, "a list of analysis entries");
+  if (list->len > WHIRL_ANALYSIS_MAX)
+    return FAIL(r, WHIRL_ELIMIT, list, "more than %d analyses", WHIRL_ANALYSIS_MAX);
+  size_t index = 0;
+  for (uint32_t c = list->first; c != YNONE; c = r->doc.nodes[c].next, index++) {
+    const ynode *map = &r->doc.nodes[c];
+    if (map->kind != Y_MAP) return type_error(r, map, (place){"analyses", NULL}, "a mapping (one analysis)");
+    const ynode *keys[AN_NKEYS], *vals[AN_NKEYS];
+    whirl_status st = scan_keys(r, map, "analysis", analysis_keys, AN_NKEYS, word_at, keys, vals);
+    if (st != WHIRL_OK) return st;
+    whirl_analysis a;
+    memset(&a, 0, sizeof a);
+    a.pos = (whirl_srcpos){map->line, map->col};
+    if (!vals[AN_COMMAND])
+      return FAIL(r, WHIRL_EPARSE, map, "missing required key 'command' in analysis (modal, transient, sweep, ...)");
+    if ((st = get_word(r, vals[AN_COMMAND], (place){"command", "analysis"}, a.command)) != WHIRL_OK) return st;
+    a.command_pos = (whirl_srcpos){vals[AN_COMMAND]->line, vals[AN_COMMAND]->col};
+    if (vals[AN_NAME]) {
+      if ((st = get_word(r, vals[AN_NAME], (place){"name", "analysis"}, a.name)) != WHIRL_OK) return st;
+      a.name_pos = (whirl_srcpos){vals[AN_NAME]->line, vals[AN_NAME]->col};
+    } else {
+      snprintf(a.name, sizeof a.name, "%.40s-%zu", a.command, index + 1);
+      a.name_pos = a.pos;
+    }
+    if (vals[AN_OPTIONS] && (st = read_options(r, vals[AN_OPTIONS], &a)) != WHIRL_OK) return st;
+    st = whirl_model_add_analysis(r->m, &a, NULL);
+    options_free(a.options, a.n_options);
+    if (st != WHIRL_OK) return no_memory(r);
+  }
+  return WHIRL_OK;
+}
+
+/* ====================================================================== */
 /* Stage 2: the top level                                                 */
 /* ====================================================================== */
 
@@ -1517,6 +1711,7 @@ static whirl_status read_top(reader *r) {
     if ((st = read_section(r, &sections[k], val[TOP_FIRST_SECTION + k])) != WHIRL_OK) return st;
   if (r->m->n_nodes == 0)
     return FAIL(r, WHIRL_EINVAL, val[TOP_OF(WHIRL_SEC_NODE)], "'nodes' is empty: a model needs at least one node");
+  if (val[TOP_ANALYSES]) return read_analyses(r, val[TOP_ANALYSES]);
   return WHIRL_OK;
 }
 

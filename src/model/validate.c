@@ -10,6 +10,7 @@
  * bearings, journal bearings, rigid links, magnetic controls, harmonic
  * loads, base motion, operating) and stop at the first problem.  Numeric range rules are data (the tables below) applied by
  * one loop; only the rules that relate several fields are written out. */
+#include <ctype.h>
 #include <math.h>
 #include <stdbool.h>
 #include <stdarg.h>
@@ -715,6 +716,103 @@ long whirl_material_table_find(const whirl_material_key *table, size_t n, const 
   return lo < n && strcmp(table[lo].name, name) == 0 ? (long)table[lo].index : -1;
 }
 
+/* ---- analyses ------------------------------------------------------- */
+
+/* Names of the analyses: [A-Za-z0-9_-]+ (they name output directories and
+ * `whirl run --only` arguments, so no spaces, commas or slashes). */
+static bool analysis_name_ok(const char *s) {
+  if (!*s) return false;
+  for (; *s; s++)
+    if (!(isalnum((unsigned char)*s) || *s == '_' || *s == '-')) return false;
+  return true;
+}
+
+typedef struct analysis_key {
+  const char *name;
+  size_t index;
+} analysis_key;
+
+static int analysis_key_cmp(const void *pa, const void *pb) {
+  const analysis_key *a = pa, *b = pb;
+  int d = strcmp(a->name, b->name);
+  return d ? d : (a->index > b->index) - (a->index < b->index);
+}
+
+static whirl_status analysis_fail(const check *c, whirl_srcpos at, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+static whirl_status analysis_fail(const check *c, whirl_srcpos at, const char *fmt, ...) {
+  char msg[WHIRL_ERROR_MSG_MAX];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  return whirl_error_set(c->err, WHIRL_EINVAL, c->m->source ? c->m->source : "<memory>", at.line, at.col, "%s",
+                         msg);
+}
+
+/* Each analysis: a known command, a well-formed name, option names given;
+ * then the names unique (sorted, O(n log n)).  Whether the options are the
+ * command's is the CLI's to say (it owns the option tables). */
+static whirl_status check_analyses(const check *c) {
+  const whirl_model *m = c->m;
+  if (m->n_analyses == 0) return WHIRL_OK;
+  if (m->n_analyses > WHIRL_ANALYSIS_MAX)
+    return analysis_fail(c, m->analyses[WHIRL_ANALYSIS_MAX].pos, "more than %d analyses", WHIRL_ANALYSIS_MAX);
+  size_t n_commands = 0;
+  while (whirl_analysis_commands[n_commands]) n_commands++;
+  for (size_t i = 0; i < m->n_analyses; i++) {
+    const whirl_analysis *a = &m->analyses[i];
+    size_t k = 0;
+    while (k < n_commands && strcmp(a->command, whirl_analysis_commands[k]) != 0) k++;
+    if (k == n_commands) {
+      const char *near = whirl_closest_name(a->command, whirl_analysis_commands, n_commands);
+      char hint[WHIRL_NAME_MAX + 32] = "";
+      if (near) snprintf(hint, sizeof hint, " (did you mean '%s'?)", near);
+      return analysis_fail(c, a->command_pos,
+                           "analysis #%zu: unknown command '%.40s'%s; an analysis runs modal, static, campbell, "
+                           "unbalance, transient, sweep, magnets, report or balance",
+                           i + 1, a->command, hint);
+    }
+    if (!analysis_name_ok(a->name))
+      return analysis_fail(c, a->name_pos,
+                           "analysis #%zu: name '%.40s' may only hold letters, digits, '_' and '-'", i + 1, a->name);
+    if (a->n_options > WHIRL_ANALYSIS_OPTIONS_MAX)
+      return analysis_fail(c, a->options[WHIRL_ANALYSIS_OPTIONS_MAX].key_pos, "analysis '%s': more than %d options",
+                           a->name, WHIRL_ANALYSIS_OPTIONS_MAX);
+    for (size_t o = 0; o < a->n_options; o++) {
+      const whirl_analysis_option *op = &a->options[o];
+      if (!op->key || !op->key[0] || !op->value)
+        return analysis_fail(c, op->key_pos, "analysis '%s': option #%zu has no name or no value", a->name, o + 1);
+      for (size_t p = 0; p < o; p++)
+        if (strcmp(a->options[p].key, op->key) == 0)
+          return analysis_fail(c, op->key_pos, "analysis '%s': option '%.40s' given twice (first at line %d, column %d)",
+                               a->name, op->key, a->options[p].key_pos.line, a->options[p].key_pos.col);
+    }
+  }
+  analysis_key *keys = malloc(m->n_analyses * sizeof *keys);
+  if (!keys) return whirl_error_set(c->err, WHIRL_ENOMEM, m->source, 0, 0, "out of memory checking the analyses");
+  for (size_t i = 0; i < m->n_analyses; i++) keys[i] = (analysis_key){m->analyses[i].name, i};
+  qsort(keys, m->n_analyses, sizeof *keys, analysis_key_cmp);
+  /* The repeat reported is the earliest second occurrence in file order. */
+  size_t worst = m->n_analyses, first = 0;
+  for (size_t i = 1; i < m->n_analyses; i++)
+    if (strcmp(keys[i].name, keys[i - 1].name) == 0 && keys[i].index < worst) {
+      size_t j = i - 1;
+      while (j > 0 && strcmp(keys[j - 1].name, keys[i].name) == 0) j--;
+      worst = keys[i].index, first = keys[j].index;
+    }
+  free(keys);
+  if (worst == m->n_analyses) return WHIRL_OK;
+  const whirl_analysis *a = &m->analyses[worst], *f = &m->analyses[first];
+  int defaulted = a->name_pos.line == a->pos.line && a->name_pos.col == a->pos.col && a->pos.line > 0;
+  return analysis_fail(c, a->name_pos, "analysis #%zu: duplicate name '%s'%s (first used by analysis #%zu at line %d, column %d)",
+                       worst + 1, a->name, defaulted ? " (the default name of this entry: give it a 'name')" : "",
+                       first + 1, f->pos.line, f->pos.col);
+}
+
 /* ---- the whole model -------------------------------------------------- */
 
 whirl_status whirl_model_check(const whirl_model *m, const whirl_srcmap *map, whirl_error *err) {
@@ -752,7 +850,7 @@ whirl_status whirl_model_check(const whirl_model *m, const whirl_srcmap *map, wh
     /* after every link's master reference was checked */
     if (sec == WHIRL_SEC_RIGID && (st = check_rigid_links(&c)) != WHIRL_OK) return st;
   }
-  return WHIRL_OK;
+  return check_analyses(&c);
 }
 
 whirl_status whirl_model_validate(const whirl_model *m, whirl_error *err) {

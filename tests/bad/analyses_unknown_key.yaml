@@ -1,4 +1,4 @@
-# expect: 8:1: unknown top-level key 'analyses'
+# expect: 9:6: unknown key 'type' in analysis
 whirl: 1
 materials:
   - {name: steel, E: 2.11e11, nu: 0.3, rho: 7810}

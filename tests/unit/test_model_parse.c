@@ -448,7 +448,7 @@ static void test_unknown_keys(void **state) {
       {HEAD "rods:\n  - {nodes: [1, 2], od: 1, material: steel, divsions: 2}\n", WHIRL_EPARSE, 9, 45,
        "(did you mean 'divisions'?)"},
       {HEAD "rods:\n  - {ndoes: [1, 2]}\n", WHIRL_EPARSE, 9, 6, "unknown key 'ndoes' in rod (did you mean 'nodes'?)"},
-      {HEAD "analyses: []\n", WHIRL_EPARSE, 8, 1, "unknown top-level key 'analyses'"},
+      {HEAD "analysis: []\n", WHIRL_EPARSE, 8, 1, "unknown top-level key 'analysis' (did you mean 'analyses'?)"},
       {HEAD "bearing: []\n", WHIRL_EPARSE, 8, 1, "unknown top-level key 'bearing' (did you mean 'bearings'?)"},
       {HEAD "unbalances: []\n", WHIRL_EPARSE, 8, 1, "(did you mean 'unbalance'?)"},
       {HEAD "Gravity: [0, 0, 0]\n", WHIRL_EPARSE, 8, 1, "(did you mean 'gravity'?)"},
@@ -902,8 +902,104 @@ static void test_programmatic(void **state) {
   whirl_model_free(m);
 }
 
+/* analyses: option values as command-line text (numbers as written, lists
+ * joined with ',', booleans as flags), positions, default names, deep copy;
+ * the shape and name rules with their positions. */
+static void test_analyses(void **state) {
+  (void)state;
+  whirl_model *m = parse_ok(HEAD "analyses:\n"
+                                 "  - command: modal\n"
+                                 "    options: {modes: 6, rtol: 1e-8, speed: 0x10, json: true, quiet: False}\n"
+                                 "  - name: spin_1\n"
+                                 "    command: transient\n"
+                                 "    options:\n"
+                                 "      t-end: 300s\n"
+                                 "      probe: [1, 2]\n"
+                                 "      torque: 'const:0.001'\n"
+                                 "  - {command: static}\n");
+  assert_int_equal(m->n_analyses, 3);
+  const whirl_analysis *a = &m->analyses[0];
+  assert_string_equal(a->name, "modal-1");
+  assert_string_equal(a->command, "modal");
+  assert_int_equal(a->pos.line, 9);
+  assert_int_equal(a->name_pos.line, 9); /* defaulted: the entry's position */
+  assert_int_equal(a->command_pos.col, 14);
+  assert_int_equal(a->n_options, 5);
+  const char *keys[] = {"modes", "rtol", "speed", "json", "quiet"};
+  const char *vals[] = {"6", "1e-8", "0x10", "true", "false"};
+  const int flags[] = {0, 0, 0, 1, 1};
+  for (int k = 0; k < 5; k++) {
+    assert_string_equal(a->options[k].key, keys[k]);
+    assert_string_equal(a->options[k].value, vals[k]);
+    assert_int_equal(a->options[k].flag, flags[k]);
+    assert_int_equal(a->options[k].key_pos.line, 10);
+  }
+  assert_int_equal(a->options[0].key_pos.col, 15);
+  assert_int_equal(a->options[0].value_pos.col, 22);
+  a = &m->analyses[1];
+  assert_string_equal(a->name, "spin_1");
+  assert_int_equal(a->name_pos.line, 11);
+  assert_int_equal(a->name_pos.col, 11);
+  assert_int_equal(a->n_options, 3);
+  assert_string_equal(a->options[1].value, "1,2");
+  assert_string_equal(a->options[2].value, "const:0.001");
+  assert_int_equal(a->options[1].value_pos.line, 15);
+  assert_string_equal(m->analyses[2].name, "static-3");
+  assert_int_equal(m->analyses[2].n_options, 0);
+  whirl_model *c = whirl_model_copy(m);
+  assert_non_null(c);
+  assert_int_equal(c->n_analyses, 3);
+  assert_ptr_not_equal(c->analyses[1].options, m->analyses[1].options);
+  assert_string_equal(c->analyses[1].options[1].value, "1,2");
+  whirl_model_free(m);
+  assert_string_equal(c->analyses[0].options[3].key, "json");
+  whirl_model_free(c);
+  m = parse_ok(HEAD "analyses: []\n");
+  assert_int_equal(m->n_analyses, 0);
+  whirl_model_free(m);
+
+  bad_case bad[] = {
+      {HEAD "analyses: {command: modal}\n", WHIRL_EPARSE, 8, 11, "expected a list of analysis entries for 'analyses'"},
+      {HEAD "analyses: [modal]\n", WHIRL_EPARSE, 8, 12, "expected a mapping (one analysis)"},
+      {HEAD "analyses:\n  - {name: a}\n", WHIRL_EPARSE, 9, 5, "missing required key 'command' in analysis"},
+      {HEAD "analyses:\n  - {command: modal, option: {}}\n", WHIRL_EPARSE, 9, 22,
+       "unknown key 'option' in analysis (did you mean 'options'?)"},
+      {HEAD "analyses:\n  - {command: 3}\n", WHIRL_EPARSE, 9, 15, "expected a string for 'command' in analysis"},
+      {HEAD "analyses:\n  - {command: modl}\n", WHIRL_EINVAL, 9, 15, "unknown command 'modl' (did you mean 'modal'?)"},
+      {HEAD "analyses:\n  - {command: run}\n", WHIRL_EINVAL, 9, 15, "unknown command 'run'"},
+      {HEAD "analyses:\n  - {command: check}\n", WHIRL_EINVAL, 9, 15, "unknown command 'check'"},
+      {HEAD "analyses:\n  - {command: modal, name: 'a b'}\n", WHIRL_EINVAL, 9, 28, "may only hold letters"},
+      {HEAD "analyses:\n  - {command: modal, name: ../x}\n", WHIRL_EINVAL, 9, 28, "may only hold letters"},
+      {HEAD "analyses:\n  - {command: modal, name: ''}\n", WHIRL_EINVAL, 9, 28, "'name' in analysis is empty"},
+      {HEAD "analyses:\n  - {command: modal, name: a}\n  - {command: static, name: a}\n", WHIRL_EINVAL, 10, 29,
+       "analysis #2: duplicate name 'a' (first used by analysis #1 at line 9, column 5)"},
+      {HEAD "analyses:\n  - {command: modal}\n  - {command: static, name: modal-1}\n", WHIRL_EINVAL, 10, 29,
+       "duplicate name 'modal-1'"},
+      {HEAD "analyses:\n  - {command: modal, name: modal-2}\n  - {command: modal}\n", WHIRL_EINVAL, 10, 5,
+       "duplicate name 'modal-2' (the default name of this entry: give it a 'name')"},
+      {HEAD "analyses:\n  - {command: modal, options: [json]}\n", WHIRL_EPARSE, 9, 31,
+       "expected a mapping of option: value"},
+      {HEAD "analyses:\n  - {command: modal, options: {modes: }}\n", WHIRL_EPARSE, 9, 32, "'modes' in the options of analysis 'modal-1' has no value"},
+      {HEAD "analyses:\n  - {command: modal, options: {modes: {a: 1}}}\n", WHIRL_EPARSE, 9, 39,
+       "expected a value (text, a number, true for a flag, or a list of values) for 'modes'"},
+      {HEAD "analyses:\n  - {command: modal, options: {modes: []}}\n", WHIRL_EINVAL, 9, 39, "is an empty list"},
+      {HEAD "analyses:\n  - {command: modal, options: {modes: [1, [2]]}}\n", WHIRL_EPARSE, 9, 43,
+       "expected text or a number in the list"},
+      {HEAD "analyses:\n  - {command: modal, options: {modes: [true]}}\n", WHIRL_EPARSE, 9, 40, "got a boolean"},
+      {HEAD "analyses:\n  - {command: modal, options: {--modes: 4}}\n", WHIRL_EPARSE, 9, 32,
+       "write option names without the leading '--' ('modes')"},
+      {HEAD "analyses:\n  - {command: modal, options: {'mo des': 4}}\n", WHIRL_EPARSE, 9, 32, "is not an option name"},
+      {HEAD "analyses:\n  - {command: modal, options: {5: 4}}\n", WHIRL_EPARSE, 9, 32, "expected a string for 'option name'"},
+      {HEAD "analyses:\n  - {command: modal, options: {[a]: 4}}\n", WHIRL_EPARSE, 9, 32, "must be plain names"},
+      {HEAD "analyses:\n  - {command: modal, options: {modes: 4, modes: 5}}\n", WHIRL_EPARSE, 9, 42,
+       "duplicate option 'modes' in analysis 'modal-1' (first given at line 9, column 32)"},
+  };
+  expect_bad_all(bad, N(bad));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_analyses),
       cmocka_unit_test(test_block_style),
       cmocka_unit_test(test_flow_style),
       cmocka_unit_test(test_defaults),

@@ -1,0 +1,10 @@
+# expect: 10:14: analysis #1: unknown command 'transeint' (did you mean 'transient'?)
+whirl: 1
+materials:
+  - {name: steel, E: 2.11e11, nu: 0.3, rho: 7810}
+nodes:
+  - {id: 1, z: 0.0}
+  - {id: 2, z: 0.5}
+analyses:
+  - name: spindown
+    command: transeint
