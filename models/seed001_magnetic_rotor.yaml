@@ -53,3 +53,28 @@ magnet_bearings:
   - {node: 4, rings: 2, rotor_od: 0.0295, rotor_id: 0.0245, rotor_h: 0.002,
      stator_od: 0.037, stator_id: 0.032, stator_h: 0.002, spacing: 0.0,
      Br: 1.2, magnetisation: same, offset: 0.001}
+# The studies of validation/seed001 (README.md, spindown.md), for
+# `whirl run models/seed001_magnetic_rotor.yaml [--only NAME]`; out paths are
+# relative to the current directory (run from the repository root).
+# The spin-down takes about 100 s of integration.
+analyses:
+  - name: modes
+    command: modal
+    options: {modes: 6}
+  - name: magnets
+    command: magnets
+  - name: campbell
+    command: campbell
+    options: {speeds: "0:300rad/s:61", modes: 6, png: out/seed001-campbell.png}
+  - name: spindown
+    command: transient
+    options:
+      t-end: 250s
+      dt-out: 2ms
+      speed0: 314rad/s
+      torque: [const:0.001, viscous:6e-5]
+      offset: 3:x:5e-4
+      probe: [3, 2, 4]
+      rayleigh-beta: 100us
+      out: out/seed001-spindown
+      png: out/seed001-spindown/plot.png

@@ -75,5 +75,15 @@ extern const cli_command cli_cmd_magnets;
 extern const cli_command cli_cmd_sweep;
 extern const cli_command cli_cmd_transient;
 extern const cli_command cli_cmd_report;
+extern const cli_command cli_cmd_run;
+
+/* The subcommand called `name` (main.c's table), or NULL. */
+const cli_command *cli_find_command(const char *name);
+/* Check the analyses of a loaded model (its `analyses:` section) against
+ * their commands' option tables: each option known (else a did-you-mean),
+ * a value for an option that takes one, true/false for a flag.  Reports
+ * the first problem at its file:line:col in `path` on stderr and returns
+ * WHIRL_EXIT_FAIL; WHIRL_EXIT_OK otherwise (src/cli/cmd_run.c). */
+int cli_check_analyses(const char *path, const whirl_model *model);
 
 #endif

@@ -13,17 +13,26 @@ static int run_check(const cli_command *cmd, const cli_args *args) {
   whirl_system *sys;
   int rc = cli_load_system(args->positional[0], &model, &sys);
   if (rc) return rc;
-  if (!cli_get(cmd, args, "quiet"))
+  if ((rc = cli_check_analyses(args->positional[0], model)) != 0) {
+    whirl_system_free(sys);
+    whirl_model_free(model);
+    return rc;
+  }
+  if (!cli_get(cmd, args, "quiet")) {
     printf("%s: ok: %zu nodes, %zu rods (%zu elements), %zu masses, %zu bearings, %zu unbalances; "
-           "%zu live DOF; rotor mass %.6g kg, polar inertia %.6g kg m^2\n",
+           "%zu live DOF; rotor mass %.6g kg, polar inertia %.6g kg m^2",
            args->positional[0], model->n_nodes, model->n_rods, sys->n_elements, model->n_masses,
            model->n_bearings, model->n_unbalances, sys->n, sys->total_mass, sys->total_Jp);
+    if (model->n_analyses) printf("; %zu analys%s", model->n_analyses, model->n_analyses == 1 ? "is" : "es");
+    printf("\n");
+  }
   whirl_system_free(sys);
   whirl_model_free(model);
   return WHIRL_EXIT_OK;
 }
 
 const cli_command cli_cmd_check = {"check", "MODEL [--quiet]", "validate a model file and summarise it",
-                                   "Parses, validates and assembles MODEL; errors are printed as\n"
+                                   "Parses, validates and assembles MODEL and checks the options of its\n"
+                                   "analyses: section against their commands; errors are printed as\n"
                                    "file:line:col: message with a non-zero exit status.",
                                    check_options, run_check};

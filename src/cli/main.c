@@ -8,10 +8,10 @@
 static const cli_command *const commands[] = {&cli_cmd_check, &cli_cmd_modal, &cli_cmd_static, &cli_cmd_unbalance,
                                                &cli_cmd_campbell, &cli_cmd_magnets, &cli_cmd_balance,
                                                &cli_cmd_transient, &cli_cmd_report,
-                                               &cli_cmd_sweep};
+                                               &cli_cmd_sweep, &cli_cmd_run};
 #define N_COMMANDS (sizeof commands / sizeof commands[0])
 
-static const cli_command *find_command(const char *name) {
+const cli_command *cli_find_command(const char *name) {
   for (size_t i = 0; i < N_COMMANDS; i++)
     if (strcmp(commands[i]->name, name) == 0) return commands[i];
   return NULL;
@@ -49,7 +49,7 @@ int main(int argc, char **argv) {
       print_usage(stdout);
       return WHIRL_EXIT_OK;
     }
-    const cli_command *c = find_command(argv[2]);
+    const cli_command *c = cli_find_command(argv[2]);
     if (!c) {
       fprintf(stderr, "whirl help: no command '%s'\n", argv[2]);
       return WHIRL_EXIT_USAGE;
@@ -57,7 +57,7 @@ int main(int argc, char **argv) {
     print_help(c);
     return WHIRL_EXIT_OK;
   }
-  const cli_command *c = find_command(name);
+  const cli_command *c = cli_find_command(name);
   if (!c) {
     fprintf(stderr, "whirl: no command '%s'\n", name);
     print_usage(stderr);
