@@ -205,11 +205,15 @@ static void typeset(const char *src, char *buf, size_t size) {
   buf[o] = '\0';
 }
 
-/* Decimals that show every multiple of step exactly (0.25 -> 2, 90 -> 0). */
+/* Decimals that show every multiple of step exactly (0.25 -> 2, 90 -> 0).
+ * The test is relative to the scaled step and needs a whole number >= 1:
+ * an absolute slack let any step below 1e-6 pass at d = 0, and a 2e-14
+ * step (a bifurcation diagram of a 1e-7 m quantity) printed every tick
+ * as "0" (seen on seed 002). */
 static int step_decimals(double step) {
   for (int d = 0; d <= 12; d++) {
-    double s = step * pow(10.0, d);
-    if (fabs(s - nearbyint(s)) <= 1e-6 * fmax(1.0, s)) return d;
+    double s = step * pow(10.0, d), r = nearbyint(s);
+    if (r >= 1.0 && fabs(s - r) <= 1e-6 * s) return d;
   }
   return 12;
 }

@@ -23,6 +23,7 @@ typedef struct len_unit {
 static len_unit pick_unit(double max_m) {
   if (max_m >= 1e-3) return (len_unit){1e3, "mm"};
   if (max_m >= 1e-6 || max_m == 0.0) return (len_unit){1e6, "µm"};
+  if (max_m >= 1e-9) return (len_unit){1e9, "nm"}; /* seed 002: journals move ~1e-7 m */
   return (len_unit){1.0, "m"};
 }
 

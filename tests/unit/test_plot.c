@@ -185,6 +185,20 @@ static void test_tick_labels(void **state) {
   check_label(&t, 2, "0");
   plot_ticks_linear(0, 1, 8, 0, 0.25, &t);
   check_label(&t, 1, "0.25");
+  /* Steps below 1e-6: a 1e-7 m quantity spread over 1e-13 m (seed 002's
+   * Poincaré points) was labelled "0" at every tick.  Step 2e-14 here, so
+   * 2.5257408e-7 needs 7 digits after the mantissa's point. */
+  assert_true(plot_ticks_linear(2.52574086e-7, 2.5257420e-7, 9, 1, 0, &t) >= 2);
+  assert_true(fabs(t.step - 2e-14) < 1e-28);
+  check_label(&t, 0, "2.5257408e\u22127");
+  /* Round-off about zero (an undamped model's log decrement): no "−0". */
+  plot_ticks_linear(-1.3e-13, 1.1e-13, 6, 1, 0, &t);
+  for (int i = 0; i < t.n; i++) {
+    char buf[64];
+    plot_tick_label(&t, i, buf, sizeof buf);
+    assert_true(strcmp(buf, "\u22120") != 0 && strcmp(buf, "-0") != 0);
+    if (fabs(t.v[i]) > 0.5 * t.step) assert_true(strchr(buf, 'e') != NULL); /* 5e−14, not 0 */
+  }
 }
 
 static void test_ticks_log(void **state) {
