@@ -133,7 +133,9 @@ static whirl_status strip_moment(whirl_magnet_vec_fn fn, rect_geom *g, double lo
   if (a > lo && a < hi) br[nb++] = a;
   if (b > lo && b < hi && b != a) br[nb++] = b;
   br[nb++] = hi;
-  return whirl_magnet_gk_integrate(fn, g, 2, br, nb, rel_tol, res, n_eval, err);
+  /* absolute floor: rel_tol 1e-6 of the moment scale S³ [m³] of faces of size S */
+  double S = fmax(hi - lo, fmax(fabs(e[0]), fabs(e[1])) + fmax(fabs(lo), fabs(hi)));
+  return whirl_magnet_gk_integrate(fn, g, 2, br, nb, rel_tol, 1e-6 * rel_tol * S * S * S, res, n_eval, err);
 }
 
 whirl_status whirl_magnet_rect_pair(double h1x, double h1y, double h2x, double h2y, double dx,

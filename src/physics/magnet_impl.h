@@ -101,10 +101,12 @@ typedef void (*whirl_magnet_vec_fn)(double x, void *ctx, double *y);
  * QAG), started on the given breakpoints (where g may be singular; g is
  * never evaluated at a breakpoint).  Stops when the summed error estimate
  * is below rel_tol times ∫|g| summed over the components (plus a floor of
- * 1e3 eps).  WHIRL_ENOCONV after WHIRL_MAGNET_GK_MAX_INTERVALS intervals. */
+ * 1e3 eps), or below abs_tol (for integrals that vanish, e.g. the moments of
+ * coaxial coplanar faces, whose ∫|g| is rounding noise).  WHIRL_ENOCONV
+ * after WHIRL_MAGNET_GK_MAX_INTERVALS intervals. */
 whirl_status whirl_magnet_gk_integrate(whirl_magnet_vec_fn g, void *ctx, int n,
                                        const double *breaks, int n_breaks, double rel_tol,
-                                       double *result, long *n_eval, whirl_error *err);
+                                       double abs_tol, double *result, long *n_eval, whirl_error *err);
 
 /* Adds the pair integrals times c = σ1 σ2 / (4π μ0) [N/m²] to *ev: force,
  * torque about the moving body's centre (`lever` = z2 minus its height [m])

@@ -83,7 +83,7 @@ static void gk15(whirl_magnet_vec_fn g, void *ctx, int n, gk_interval *iv) {
 
 whirl_status whirl_magnet_gk_integrate(whirl_magnet_vec_fn g, void *ctx, int n,
                                        const double *breaks, int n_breaks, double rel_tol,
-                                       double *result, long *n_eval, whirl_error *err) {
+                                       double abs_tol, double *result, long *n_eval, whirl_error *err) {
   if (n < 1 || n > GK_MAXC || n_breaks < 2 || n_breaks - 1 > WHIRL_MAGNET_GK_MAX_INTERVALS)
     return whirl_error_set(err, WHIRL_EINTERNAL, NULL, 0, 0, "magnet quadrature: bad arguments");
   gk_interval iv[WHIRL_MAGNET_GK_MAX_INTERVALS];
@@ -104,7 +104,7 @@ whirl_status whirl_magnet_gk_integrate(whirl_magnet_vec_fn g, void *ctx, int n,
       tot_abs += iv[k].abs;
       if (worst < 0 || iv[k].err > iv[worst].err) worst = k;
     }
-    if (worst < 0 || tot_err <= fmax(rel_tol, 1e3 * DBL_EPSILON) * tot_abs) break;
+    if (worst < 0 || tot_err <= fmax(fmax(rel_tol, 1e3 * DBL_EPSILON) * tot_abs, abs_tol)) break;
     if (m == WHIRL_MAGNET_GK_MAX_INTERVALS) {
       if (n_eval) *n_eval += evals;
       return whirl_error_set(err, WHIRL_ENOCONV, NULL, 0, 0,

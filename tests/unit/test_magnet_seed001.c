@@ -307,11 +307,30 @@ static void test_cuboid_vs_cylinder(void **state) {
   }
 }
 
+/* Bug: the square-model torque at coplanar coaxial stacks (offset 0, the
+ * centre of the thesis's ±10 mm sweeps) never converged ("magnet quadrature:
+ * error 3.5e-22 of 2.7e-21 not below 1e-10 after 400 intervals"): the
+ * moments vanish, so ∫|g| was rounding noise and the relative criterion
+ * could not be met.  Independent result: a coaxial stack has no torque
+ * (axial symmetry), and the force is that of the torque-free evaluation. */
+static void test_square_coplanar_torque(void **state) {
+  (void)state;
+  for (int n = 1; n <= 4; n++)
+    for (int alt = 0; alt < 2; alt++) {
+      whirl_magnet_stack_spec s = seed_spec(n, 0.0, alt, whirl_magnet_ring_square);
+      whirl_magnet_eval t = eval(&s, 0, 0, WHIRL_MAGNET_TORQUE | WHIRL_MAGNET_STIFFNESS);
+      whirl_magnet_eval f = eval(&s, 0, 0, WHIRL_MAGNET_STIFFNESS);
+      assert_true(fabs(t.torque[0]) < 1e-12 && fabs(t.torque[1]) < 1e-12 && fabs(t.torque[2]) < 1e-12); /* N m; 0.05 N m at 0.5 mm */
+      assert_true(t.f[2] == f.f[2] && t.K[8] == f.K[8]);
+    }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_thesis_bearings),
       cmocka_unit_test(test_work_area),
       cmocka_unit_test(test_cuboid_vs_cylinder),
+      cmocka_unit_test(test_square_coplanar_torque),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
