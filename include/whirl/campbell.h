@@ -53,6 +53,18 @@ extern "C" {
  * refinement adds speeds).  Called from one thread only. */
 typedef void (*whirl_campbell_progress_fn)(void *ctx, size_t done, size_t total);
 
+/* Eigensolver of the sweep (docs/campbell.md, "Reduced-basis sweep"). */
+typedef enum whirl_campbell_solver {
+  WHIRL_CAMPBELL_SOLVER_AUTO = 0, /* REDUCED when the modal solver would take its sparse path
+                                     (method not DENSE, live DOFs > WHIRL_MODAL_DENSE_MAX and
+                                     4 (n_modes + n_extra) <= live DOFs), else FULL */
+  WHIRL_CAMPBELL_SOLVER_FULL,     /* whirl_modal_solve at every speed: the reference */
+  WHIRL_CAMPBELL_SOLVER_REDUCED   /* Rayleigh-Ritz on the shapes of full solves at a few anchor
+                                     speeds, dense and parallel per speed, every wanted mode
+                                     certified by its error estimate, a full solve added
+                                     where the certificate fails */
+} whirl_campbell_solver;
+
 typedef struct whirl_campbell_opts {
   const double *speeds;     /* spin speeds Ω [rad/s], strictly ascending, finite */
   size_t n_speeds;          /* >= 1 */
@@ -72,6 +84,12 @@ typedef struct whirl_campbell_opts {
   int n_threads;            /* OpenMP threads over speeds; 0 = OpenMP default, 1 = serial */
   whirl_campbell_progress_fn progress; /* may be NULL */
   void *progress_ctx;
+  whirl_campbell_solver solver; /* AUTO (default), FULL or REDUCED */
+  double rb_tol;            /* REDUCED: a reduced solve is accepted when every wanted mode has
+                               |δλ| / |λ| <= rb_tol (first-order error estimate on the full
+                               matrices); 0 = 1e-8 */
+  size_t rb_max_full;       /* REDUCED: full solves that may enrich the basis (anchors included);
+                               points still failing after that are solved fully; 0 = 16 */
 } whirl_campbell_opts;
 
 /* Fill *o with the defaults above (speeds NULL, n_modes 10, AUTO). */
@@ -123,6 +141,13 @@ typedef struct whirl_campbell_stats {
   long n_arpack_iter;    /* summed over all speeds (sparse path) */
   long n_op;             /* ... */
   long n_factor;         /* ... */
+  int solver;            /* whirl_campbell_solver used (FULL or REDUCED) */
+  size_t n_full_solves;  /* speeds solved by whirl_modal_solve (REDUCED: anchors, enrichments and
+                            fallbacks) */
+  size_t n_reduced_solves; /* reduced solves accepted by the certificate */
+  size_t n_rejected;     /* reduced solves rejected (the point was then re-solved) */
+  size_t basis_dim;      /* final reduced basis size (0 for FULL) */
+  double cert_max;       /* largest |δλ| / |λ| of a wanted mode over the accepted reduced solves */
   double seconds_solve;  /* wall time in modal solves [s] */
   double seconds_track;  /* wall time in MAC, tracking and event passes [s] */
 } whirl_campbell_stats;

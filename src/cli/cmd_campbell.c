@@ -21,6 +21,7 @@ static const cli_option campbell_options[] = {
     {"logdec-max", 1, "keep branches whose log decrement falls to this or below somewhere (poorly damped)"},
     {"color", 1, "branch colours in plots: whirl (forward/backward/mixed, default), logdec or zeta"},
     {"method", 1, "eigensolver per speed: auto (default), dense or sparse"},
+    {"solver", 1, "sweep solver: auto (default: reduced for large models), full (every speed by the eigensolver) or reduced (certified reduced basis)"},
     {"json", 0, "print the results as JSON on stdout instead of a table"},
     {"csv", 1, "write one row per speed, three columns per branch, to FILE"},
     {"svg", 1, "write the Campbell diagram and stability map to FILE (SVG)"},
@@ -106,6 +107,10 @@ static void print_table(const char *path, const whirl_campbell *c, const unsigne
   printf("whirl campbell: %s, %zu speeds %.6g..%.6g rpm (%zu requested, %zu inserted), %zu live DOF, %s\n",
          path, c->n_speeds, c->speed[0] / WHIRL_RPM_TO_RAD_S, c->speed[c->n_speeds - 1] / WHIRL_RPM_TO_RAD_S,
          st->n_user, st->n_inserted, st->n_dof, st->method == WHIRL_MODAL_SPARSE ? "sparse (ARPACK)" : "dense (LAPACK)");
+  if (st->solver == WHIRL_CAMPBELL_SOLVER_REDUCED)
+    printf("reduced basis: %zu vectors from %zu full solves, %zu reduced solves (%zu rejected), "
+           "largest error estimate %.2g of |lambda|\n",
+           st->basis_dim, st->n_full_solves, st->n_reduced_solves, st->n_rejected, st->cert_max);
   long *idx = malloc((c->n_branches ? c->n_branches : 1) * sizeof *idx);
   if (!idx) return;
   long m = 0;
@@ -233,6 +238,15 @@ static int run_campbell(const cli_command *cmd, const cli_args *args) {
     else if (strcmp(v, "sparse") == 0) o.method = WHIRL_MODAL_SPARSE;
     else {
       fprintf(stderr, "whirl campbell: --method: expected auto, dense or sparse, got '%s'\n", v);
+      goto done_args;
+    }
+  }
+  if ((v = cli_get(cmd, args, "solver"))) {
+    if (strcmp(v, "auto") == 0) o.solver = WHIRL_CAMPBELL_SOLVER_AUTO;
+    else if (strcmp(v, "full") == 0) o.solver = WHIRL_CAMPBELL_SOLVER_FULL;
+    else if (strcmp(v, "reduced") == 0) o.solver = WHIRL_CAMPBELL_SOLVER_REDUCED;
+    else {
+      fprintf(stderr, "whirl campbell: --solver: expected auto, full or reduced, got '%s'\n", v);
       goto done_args;
     }
   }

@@ -144,10 +144,17 @@ whirl_status whirl_campbell_to_json(const whirl_campbell *c, const whirl_campbel
                {"budget_dropped", (double)c->stats.n_budget_hit},
                {"circular_pairs", (double)c->stats.n_circular},
                {"modes_solved_per_speed", (double)c->stats.n_solve},
-               {"dofs", (double)c->stats.n_dof}};
+               {"dofs", (double)c->stats.n_dof},
+               {"full_solves", (double)c->stats.n_full_solves},
+               {"reduced_solves", (double)c->stats.n_reduced_solves},
+               {"reduced_rejected", (double)c->stats.n_rejected},
+               {"basis_size", (double)c->stats.basis_dim},
+               {"certificate_max", c->stats.cert_max}};
   for (size_t i = 0; ok && i < sizeof stats / sizeof stats[0]; i++)
     ok = cJSON_AddNumberToObject(st, stats[i].name, stats[i].value) != NULL;
   ok = ok && cJSON_AddStringToObject(st, "method", c->stats.method == WHIRL_MODAL_SPARSE ? "sparse" : "dense");
+  ok = ok && cJSON_AddStringToObject(st, "solver",
+                                     c->stats.solver == WHIRL_CAMPBELL_SOLVER_REDUCED ? "reduced" : "full");
   if (ok) *json = cJSON_Print(root);
   cJSON_Delete(root);
   free(idx);

@@ -204,7 +204,31 @@ void campbell_pt_free(campbell_pt *p) {
   free(p->wanted);
   free(p->cluster);
   free(p->mac);
+  whirl_modes_free(p->keep);
   free(p);
+}
+
+/* Drop a point's solution (keeping its speed and levels) to solve it again. */
+static void pt_reset(campbell_pt *p) {
+  free(p->mode);
+  free(p->re);
+  free(p->im);
+  free(p->norm2);
+  free(p->err_hz);
+  free(p->wanted);
+  free(p->cluster);
+  free(p->mac);
+  whirl_modes_free(p->keep);
+  p->mode = NULL;
+  p->re = p->im = NULL;
+  p->norm2 = p->err_hz = p->mac = NULL;
+  p->wanted = NULL;
+  p->cluster = NULL;
+  p->keep = NULL;
+  p->n = p->mac_nr = 0;
+  p->mac_speed = NAN;
+  p->cert = 0.0;
+  p->status = WHIRL_OK;
 }
 
 typedef struct rank_key {
@@ -222,7 +246,8 @@ static int cmp_rank(const void *x, const void *y) {
  * weight[i] = sqrt(M_ii) (see campbell_impl.h).  Errors go into p->status /
  * p->err. */
 static void solve_point(const whirl_system *sys_shared, const double *weight, size_t n_solve, size_t n_want,
-                        whirl_modal_method method, campbell_pt *p, size_t *n_circular) {
+                        whirl_modal_method method, const campbell_rb *rb, int keep, campbell_pt *p,
+                        size_t *n_circular) {
   whirl_modal_opts mo = {.speed = p->speed, .n_modes = n_solve, .method = method, .shift = 0.0};
   whirl_modes *m = NULL;
   whirl_error_clear(&p->err);
@@ -237,7 +262,9 @@ static void solve_point(const whirl_system *sys_shared, const double *weight, si
   /* whirl_modal_solve is reentrant: it serialises the ARPACK runs (Fortran
    * SAVE state) itself and lets factorisations and post-processing of
    * different speeds overlap (include/whirl/modal.h). */
-  p->status = whirl_modal_solve(sys, &mo, &m, &p->err);
+  p->full = rb == NULL;
+  p->cert = 0.0;
+  p->status = rb ? campbell_rb_solve(rb, sys, &mo, &m, &p->err) : whirl_modal_solve(sys, &mo, &m, &p->err);
   if (p->status) {
     whirl_system_view_free(&view);
     return;
@@ -246,7 +273,7 @@ static void solve_point(const whirl_system *sys_shared, const double *weight, si
   p->n = n;
   p->stats = m->stats;
   double complex *work = malloc(2 * nf * sizeof *work);
-  double *rwork = malloc(campbell_nz(8 * nd) * sizeof *rwork), *e = malloc(campbell_nz(n) * sizeof *e);
+  double *rwork = malloc(campbell_nz(8 * nd) * sizeof *rwork), *e = malloc(campbell_nz(2 * n) * sizeof *e);
   rank_key *key = malloc(campbell_nz(n) * sizeof *key);
   p->re = malloc(campbell_nz(nd * n) * sizeof *p->re);
   p->im = malloc(campbell_nz(nd * n) * sizeof *p->im);
@@ -261,6 +288,7 @@ static void solve_point(const whirl_system *sys_shared, const double *weight, si
   }
   /* Error estimates, then degenerate clusters (consecutive in the frequency order). */
   for (size_t k = 0; k < n; k++) e[k] = eig_error(sys, p->speed, &m->mode[k], m->shape + k * nf, rwork);
+  memcpy(e + n, e, n * sizeof *e); /* before the circular-basis averaging: the certificate */
   for (size_t k = 0; k < n; k++)
     p->cluster[k] = (k > 0 && degenerate(&m->mode[k - 1], &m->mode[k], e[k - 1], e[k])) ? p->cluster[k - 1] : (int)k;
   for (size_t k = 0; k + 1 < n; k++) {
@@ -281,6 +309,17 @@ static void solve_point(const whirl_system *sys_shared, const double *weight, si
   }
   qsort(key, n, sizeof *key, cmp_rank);
   for (size_t k = 0; k < n && k < n_want; k++) p->wanted[key[k].idx] = 1;
+  /* Certificate of a reduced solve: the largest relative error estimate of
+   * a wanted mode (rigid modes, λ = 0 exactly, have none); a reduced basis
+   * that cannot supply n_want modes fails it. */
+  if (rb) {
+    if (n < n_want) p->cert = HUGE_VAL;
+    for (size_t k = 0; k < n; k++)
+      if (p->wanted[k] && cabs(m->mode[k].lambda) > 0.0) {
+        double c = e[n + k] / cabs(m->mode[k].lambda);
+        if (!(c <= p->cert)) p->cert = isnan(c) ? HUGE_VAL : fmax(c, p->cert);
+      }
+  }
   /* Shapes over the live DOFs, single precision. */
   for (size_t k = 0; k < n; k++) {
     const double complex *u = m->shape + k * nf;
@@ -296,6 +335,10 @@ static void solve_point(const whirl_system *sys_shared, const double *weight, si
   }
   p->mode = m->mode; /* keep the mode table, drop the double-precision shapes */
   m->mode = NULL;
+  if (keep) { /* an anchor: its shapes go into the reduced basis */
+    p->keep = m;
+    m = NULL;
+  }
 done:
   free(work);
   free(rwork);
@@ -305,22 +348,136 @@ done:
   whirl_system_view_free(&view);
 }
 
-/* Solve points pts[0..n) in parallel. */
+/* Solve points pts[0..n) in parallel (rb NULL: full solves, whose modes
+ * are kept for the basis when keep). */
 static void solve_points(const whirl_system *sys, const double *weight, size_t n_solve, size_t n_want,
-                         whirl_modal_method method, campbell_pt **pts, size_t n, int n_threads,
-                         const whirl_campbell_opts *o, size_t *done, size_t total,
+                         whirl_modal_method method, const campbell_rb *rb, int keep, campbell_pt **pts,
+                         size_t n, int n_threads, const whirl_campbell_opts *o, size_t *done, size_t total,
                          size_t *n_circular) {
   size_t circ = 0;
   long nn = (long)n;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(n_threads) reduction(+ : circ)
   for (long i = 0; i < nn; i++) {
-    solve_point(sys, weight, n_solve, n_want, method, pts[i], &circ);
+    solve_point(sys, weight, n_solve, n_want, method, rb, keep, pts[i], &circ);
     size_t d;
 #pragma omp atomic capture
     d = ++*done;
     if (o->progress && omp_get_thread_num() == 0) o->progress(o->progress_ctx, d, total);
   }
   *n_circular += circ;
+}
+
+/* ---- reduced-basis batches ------------------------------------------------ */
+
+/* Points of a batch solved on the basis first (solve_batch). */
+#define CAMPBELL_PROBES 8
+
+/* What solve_batch needs from the driver. */
+typedef struct campbell_run {
+  const whirl_system *sys;
+  const double *weight;
+  size_t n_solve, n_want;
+  whirl_modal_method method;
+  int n_threads;
+  const whirl_campbell_opts *o;
+  size_t done, total;    /* progress */
+  size_t n_circular;
+  int reduced;           /* 1: reduced basis (solve_batch), 0: full solves */
+  double tol;            /* certificate tolerance */
+  size_t max_full;       /* full solves allowed to enrich the basis */
+  campbell_rb rb;
+  whirl_campbell_stats *st;
+} campbell_run;
+
+/* Solve a batch of new points (ascending speeds).  Full path: one
+ * whirl_modal_solve each.  Reduced path: the first batch's end points are
+ * solved fully and start the basis (anchors); every other point is solved
+ * on the basis (in parallel) and accepted when its certificate (the largest
+ * |δλ|/|λ| of a wanted mode) is within tol.  While some fail, the worst
+ * (largest certificate, the lowest speed on ties) is solved fully, its
+ * shapes are added to the basis, and the other failing points are solved
+ * again; after max_full full solves the failing points are solved fully.
+ * Every decision depends only on the points' results, never on the thread
+ * schedule, so the output is the same for any thread count. */
+static whirl_status solve_batch(campbell_run *run, campbell_pt **pts, size_t n) {
+  whirl_campbell_stats *st = run->st;
+  if (!run->reduced) {
+    solve_points(run->sys, run->weight, run->n_solve, run->n_want, run->method, NULL, 0, pts, n,
+                 run->n_threads, run->o, &run->done, run->total, &run->n_circular);
+    st->n_full_solves += n;
+    return WHIRL_OK;
+  }
+  campbell_pt **full = malloc(campbell_nz(n) * sizeof *full), **red = malloc(campbell_nz(n) * sizeof *red);
+  campbell_pt **later = malloc(campbell_nz(n) * sizeof *later);
+  if (!full || !red || !later) {
+    free(full);
+    free(red);
+    free(later);
+    return WHIRL_ENOMEM;
+  }
+  /* Probes first: with many points, every stride-th one is solved on the
+   * basis (and the basis enriched) before the others, so that a basis too
+   * small for the range is found out on a few points, not on all. */
+  size_t nf = 0, nr = 0, nl = 0, stride = n > 2 * CAMPBELL_PROBES ? (n + CAMPBELL_PROBES - 1) / CAMPBELL_PROBES : 1;
+  for (size_t i = 0; i < n; i++) {
+    if (run->rb.r == 0 && (i == 0 || i + 1 == n)) full[nf++] = pts[i];
+    else if (i % stride == stride / 2) red[nr++] = pts[i];
+    else later[nl++] = pts[i];
+  }
+  whirl_status s = WHIRL_OK;
+  for (;;) {
+    if (nr == 0 && nf == 0 && nl > 0) { /* the probes pass: now the rest */
+      memcpy(red, later, nl * sizeof *red);
+      nr = nl;
+      nl = 0;
+    }
+    if (nf > 0) {
+      solve_points(run->sys, run->weight, run->n_solve, run->n_want, run->method, NULL, 1, full, nf,
+                   run->n_threads, run->o, &run->done, run->total, &run->n_circular);
+      st->n_full_solves += nf;
+      for (size_t i = 0; i < nf; i++) { /* in speed order: the basis does not depend on threads */
+        if (full[i]->keep && (s = campbell_rb_add(&run->rb, run->sys, full[i]->keep))) goto done;
+        whirl_modes_free(full[i]->keep);
+        full[i]->keep = NULL;
+      }
+      nf = 0;
+    }
+    if (nr == 0 && nl == 0) break;
+    if (nr == 0) continue;
+    solve_points(run->sys, run->weight, run->n_solve, run->n_want, run->method, &run->rb, 0, red, nr,
+                 run->n_threads, run->o, &run->done, run->total, &run->n_circular);
+    size_t nfail = 0, worst = 0;
+    for (size_t i = 0; i < nr; i++) {
+      campbell_pt *p = red[i];
+      if (p->status == WHIRL_OK && p->cert <= run->tol) {
+        st->n_reduced_solves++;
+        if (p->cert > st->cert_max) st->cert_max = p->cert;
+        continue;
+      }
+      if (p->status != WHIRL_OK) p->cert = HUGE_VAL;
+      st->n_rejected++;
+      if (nfail == 0 || p->cert > red[worst]->cert) worst = nfail;
+      red[nfail++] = p;
+    }
+    nr = 0;
+    if (nfail == 0) continue;
+    run->total += nfail;
+    for (size_t i = 0; i < nfail; i++) pt_reset(red[i]);
+    if (st->n_full_solves >= run->max_full) { /* budget spent: the rest fully */
+      memcpy(full, red, nfail * sizeof *full);
+      nf = nfail;
+      nr = 0;
+    } else {
+      full[nf++] = red[worst];
+      memmove(red + worst, red + worst + 1, (nfail - worst - 1) * sizeof *red);
+      nr = nfail - 1;
+    }
+  }
+done:
+  free(full);
+  free(red);
+  free(later);
+  return s;
 }
 
 /* ---- the sweep ------------------------------------------------------------ */
@@ -438,6 +595,8 @@ whirl_status whirl_campbell_solve(const whirl_system *sys, const whirl_campbell_
   size_t budget = o->max_inserted ? o->max_inserted : 2 * o->n_speeds + 16;
 
   campbell_sweep sw = {.n_dof = sys->n, .n_want = o->n_modes};
+  campbell_run run;
+  memset(&run, 0, sizeof run);
   campbell_tracks tr;
   memset(&tr, 0, sizeof tr);
   whirl_campbell *c = calloc(1, sizeof *c);
@@ -445,7 +604,7 @@ whirl_status whirl_campbell_solve(const whirl_system *sys, const whirl_campbell_
   campbell_pt **batch = calloc(batch_n, sizeof *batch);
   double *new_speed = NULL;
   unsigned char *new_kind = NULL;
-  size_t done = 0, total = o->n_speeds;
+  size_t total = o->n_speeds;
   double *weight = malloc(campbell_nz(sys->n) * sizeof *weight);
   if (!c || !batch || !weight) goto nomem;
   for (size_t i = 0; i < sys->n; i++) weight[i] = sqrt(fmax(whirl_csc_get(&sys->M, i, i), 0.0));
@@ -454,15 +613,32 @@ whirl_status whirl_campbell_solve(const whirl_system *sys, const whirl_campbell_
   c->stats.n_solve = n_solve;
   c->stats.n_dof = sys->n;
   c->stats.n_threads = n_threads;
+  /* Reduced basis where the full path would be ARPACK (see
+   * whirl_campbell_solver); the modal solver's AUTO rule decides that. */
+  run = (campbell_run){.sys = sys, .weight = weight, .n_solve = n_solve, .n_want = o->n_modes,
+                      .method = method, .n_threads = n_threads, .o = o, .total = o->n_speeds,
+                      .tol = o->rb_tol > 0.0 ? o->rb_tol : WHIRL_CAMPBELL_RB_TOL,
+                      .max_full = o->rb_max_full ? o->rb_max_full : WHIRL_CAMPBELL_RB_MAX_FULL,
+                      .st = &c->stats};
+  run.reduced = o->solver == WHIRL_CAMPBELL_SOLVER_REDUCED ||
+                (o->solver == WHIRL_CAMPBELL_SOLVER_AUTO && method != WHIRL_MODAL_DENSE &&
+                 sys->n > WHIRL_MODAL_DENSE_MAX && 4 * n_solve <= sys->n);
+  c->stats.solver = run.reduced ? WHIRL_CAMPBELL_SOLVER_REDUCED : WHIRL_CAMPBELL_SOLVER_FULL;
 
   for (size_t i = 0; i < batch_n; i++)
     if (!(batch[i] = pt_new(o->speeds[i], 0, 0, 0))) goto nomem;
   for (;;) {
     /* Solve the batch and merge it into the sweep. */
     double ts = omp_get_wtime();
-    solve_points(sys, weight, n_solve, o->n_modes, method, batch, batch_n, n_threads, o, &done, total,
-                 &c->stats.n_circular);
+    run.total = total;
+    whirl_status sb = solve_batch(&run, batch, batch_n);
+    total = run.total;
     t_solve += omp_get_wtime() - ts;
+    if (sb == WHIRL_ENOMEM) goto nomem;
+    if (sb) {
+      s = whirl_error_set(err, sb, NULL, 0, 0, "campbell: reduced basis failed (%s)", whirl_status_string(sb));
+      goto fail;
+    }
     if ((s = first_failure(batch, batch_n, err))) goto fail;
     if (sweep_add(&sw, batch, batch_n)) goto nomem;
     free(batch);
@@ -508,6 +684,8 @@ whirl_status whirl_campbell_solve(const whirl_system *sys, const whirl_campbell_
     total += n_new;
   }
   c->stats.n_unresolved = tr.n_ambiguous;
+  c->stats.n_circular = run.n_circular;
+  c->stats.basis_dim = run.rb.r;
   c->stats.method = sw.pt[0]->stats.method; /* what the modal solver chose at the first speed */
   if ((s = campbell_result(&sw, &tr, &par, c))) goto fail_status;
   for (size_t i = 0; i < sw.n; i++) {
@@ -541,5 +719,6 @@ done:
   free(weight);
   campbell_tracks_free(&tr);
   sweep_free(&sw);
+  campbell_rb_free(&run.rb);
   return s;
 }

@@ -28,6 +28,7 @@
 
 #include "whirl/campbell.h"
 #include "whirl/modal.h"
+#include "solve/modal_impl.h"
 
 /* |λ_i - λ_j| <= max(WHIRL_CAMPBELL_DEGENERATE_REL |λ_i|, error bound below):
  * the two modes belong to one eigenvalue (a double eigenvalue of an
@@ -109,6 +110,10 @@ typedef struct campbell_pt {
   size_t mac_nr;         /* columns of mac */
   double *mac;           /* n x mac_nr MAC to the right neighbour (row-major: mac[i nr + j]) */
   whirl_modal_stats stats;
+  unsigned char full;    /* 1: solved by the full eigensolver, 0: by the reduced basis */
+  double cert;           /* reduced solves: max over the wanted modes of |δλ| / |λ| (error
+                            estimate above, before the circular-basis averaging) [-]; 0 full */
+  whirl_modes *keep;     /* anchor solves: the double-precision modes until added to the basis */
   whirl_status status;   /* solve result */
   whirl_error err;       /* when status != WHIRL_OK */
 } campbell_pt;
@@ -139,6 +144,31 @@ typedef struct campbell_tracks {
 } campbell_tracks;
 
 void campbell_pt_free(campbell_pt *p);
+
+/* ---- reduced basis (src/solve/campbell_reduced.c) ----------------------- */
+
+/* Defaults: certificate tolerance on the relative error estimate of every
+ * wanted mode of a reduced solve, and the full solves allowed for the basis
+ * before failing points are solved fully (docs/campbell.md). */
+#define WHIRL_CAMPBELL_RB_TOL 1e-6
+#define WHIRL_CAMPBELL_RB_MAX_FULL 16
+
+typedef struct campbell_rb {
+  size_t n, r, cap;      /* live DOFs, basis vectors, allocated columns */
+  double *V;             /* n x cap: M-orthonormal basis (first r columns) */
+  double *AV;            /* 4 blocks n x cap: M V, C V, G V, K V */
+  double *Ar;            /* 4 blocks cap x cap (ld cap): Vᵀ A V for M, C, G, K */
+  double *packed;        /* 4 blocks r x r: the same, packed (whirl_modal_basis) */
+  const double *kval, *cval, *gval, *mval; /* the system's value arrays the projections are of */
+} campbell_rb;
+
+void campbell_rb_free(campbell_rb *rb);
+/* Add the real and imaginary parts of m's shapes (a full solve of sys). */
+whirl_status campbell_rb_add(campbell_rb *rb, const whirl_system *sys, const whirl_modes *m);
+/* whirl_modal_solve_projected on the basis; sys may be a per-speed view
+ * (other value arrays: projected afresh). */
+whirl_status campbell_rb_solve(const campbell_rb *rb, const whirl_system *sys, const whirl_modal_opts *mo,
+                               whirl_modes **out, whirl_error *err);
 void campbell_tracks_free(campbell_tracks *t);
 
 /* Compute missing or stale interval MACs (OpenMP over intervals). */

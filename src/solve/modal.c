@@ -12,6 +12,7 @@
 
 #include "whirl/units.h"
 
+#include <cblas.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -538,6 +539,67 @@ static int cmp_key(const void *a, const void *b) {
   return x->idx < y->idx ? -1 : (x->idx > y->idx);
 }
 
+/* The reported modes from the candidate pairs e (scaled DOFs of p): the
+ * n_modes smallest |λ| (all when 0), ascending by damped frequency, ties by
+ * |λ|, typed and with normalised full shapes. */
+static whirl_status modal_finish(const whirl_modal_problem *pp, const whirl_modal_eigs *ep,
+                                 size_t n_modes, const whirl_modal_stats *st, whirl_modes **out,
+                                 whirl_error *err) {
+  const whirl_system *sys = pp->sys;
+  const whirl_modal_problem p = *pp;
+  const whirl_modal_eigs e = *ep;
+  whirl_modal_stats stats = *st;
+  whirl_status s = WHIRL_OK;
+  whirl_modes *res = NULL;
+  sort_key *key = NULL;
+  double *work = NULL;
+  /* The n_modes smallest |λ| ... */
+  size_t nm = e.count;
+  if (n_modes > 0 && n_modes < nm) nm = n_modes;
+  key = malloc((e.count ? e.count : 1) * sizeof *key);
+  work = malloc(6 * sys->n * sizeof *work);
+  res = calloc(1, sizeof *res);
+  if (!key || !work || !res) goto nomem;
+  for (size_t k = 0; k < e.count; k++) {
+    key[k].k1 = cabs(e.lambda[k]);
+    key[k].k2 = 0.0;
+    key[k].idx = k;
+  }
+  qsort(key, e.count, sizeof *key, cmp_key);
+  /* ... ascending by damped frequency, ties by |λ|. */
+  for (size_t k = 0; k < nm; k++) {
+    key[k].k2 = key[k].k1;
+    key[k].k1 = cimag(e.lambda[key[k].idx]) / (2.0 * WHIRL_PI);
+  }
+  qsort(key, nm, sizeof *key, cmp_key);
+
+  res->speed = p.speed;
+  res->n_modes = nm;
+  res->n_full = sys->n_full;
+  res->mode = calloc(nm ? nm : 1, sizeof *res->mode);
+  res->shape = calloc((nm ? nm : 1) * sys->n_full, sizeof *res->shape);
+  if (!res->mode || !res->shape) goto nomem;
+  for (size_t k = 0; k < nm; k++) {
+    size_t j = key[k].idx;
+    const double complex *u = e.u + j * sys->n;
+    double complex *shape = res->shape + k * sys->n_full;
+    make_shape(&p, u, shape);
+    describe_mode(&p, e.lambda[j], u, shape, work, &res->mode[k]);
+  }
+  res->stats = stats;
+  *out = res;
+  res = NULL;
+  goto done;
+nomem:
+  s = whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "modal: out of memory");
+  whirl_modes_free(res);
+done:
+  free(key);
+  free(work);
+  return s;
+}
+
+
 /* ---- entry point --------------------------------------------------------- */
 
 /* Back ends by [symmetric problem][sparse]. */
@@ -573,9 +635,6 @@ static whirl_status modal_solve(const whirl_system *sys, const whirl_modal_opts 
   stats.method = (int)method;
   whirl_modal_eigs e;
   memset(&e, 0, sizeof e);
-  whirl_modes *res = NULL;
-  sort_key *key = NULL;
-  double *work = NULL;
   int sparse = method == WHIRL_MODAL_SPARSE;
   int sym = p.symmetric && allow_symmetric;
   s = backends[sym][sparse](&p, opts->n_modes, opts->shift, &e, &stats, err);
@@ -592,50 +651,10 @@ static whirl_status modal_solve(const whirl_system *sys, const whirl_modal_opts 
   if (s) goto fail;
   stats.symmetric = sym;
 
-  /* The n_modes smallest |λ| ... */
-  size_t nm = e.count;
-  if (opts->n_modes > 0 && opts->n_modes < nm) nm = opts->n_modes;
-  key = malloc((e.count ? e.count : 1) * sizeof *key);
-  work = malloc(6 * sys->n * sizeof *work);
-  res = calloc(1, sizeof *res);
-  if (!key || !work || !res) goto nomem;
-  for (size_t k = 0; k < e.count; k++) {
-    key[k].k1 = cabs(e.lambda[k]);
-    key[k].k2 = 0.0;
-    key[k].idx = k;
-  }
-  qsort(key, e.count, sizeof *key, cmp_key);
-  /* ... ascending by damped frequency, ties by |λ|. */
-  for (size_t k = 0; k < nm; k++) {
-    key[k].k2 = key[k].k1;
-    key[k].k1 = cimag(e.lambda[key[k].idx]) / (2.0 * WHIRL_PI);
-  }
-  qsort(key, nm, sizeof *key, cmp_key);
-
-  res->speed = opts->speed;
-  res->n_modes = nm;
-  res->n_full = sys->n_full;
-  res->mode = calloc(nm ? nm : 1, sizeof *res->mode);
-  res->shape = calloc((nm ? nm : 1) * sys->n_full, sizeof *res->shape);
-  if (!res->mode || !res->shape) goto nomem;
-  for (size_t k = 0; k < nm; k++) {
-    size_t j = key[k].idx;
-    const double complex *u = e.u + j * sys->n;
-    double complex *shape = res->shape + k * sys->n_full;
-    make_shape(&p, u, shape);
-    describe_mode(&p, e.lambda[j], u, shape, work, &res->mode[k]);
-  }
-  res->stats = stats;
-  *out = res;
-  res = NULL;
+  s = modal_finish(&p, &e, opts->n_modes, &stats, out, err);
   goto done;
-nomem:
-  s = whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "modal: out of memory");
 fail:
-  whirl_modes_free(res);
 done:
-  free(key);
-  free(work);
   whirl_modal_eigs_free(&e);
   problem_free(&p);
   return s;
@@ -649,4 +668,155 @@ whirl_status whirl_modal_solve(const whirl_system *sys, const whirl_modal_opts *
 whirl_status whirl_modal_solve_general(const whirl_system *sys, const whirl_modal_opts *opts,
                                        whirl_modes **out, whirl_error *err) {
   return modal_solve(sys, opts, 0, out, err);
+}
+
+/* ---- projected (reduced-basis) solve ------------------------------------ */
+
+/* Dense n x n column-major a as CSC (exact zeros dropped). */
+static whirl_status dense_to_csc(const double *a, size_t n, whirl_csc *out) {
+  whirl_triplets t;
+  whirl_status s = whirl_triplets_init(&t, n, n, n * n);
+  for (size_t j = 0; !s && j < n; j++)
+    for (size_t i = 0; !s && i < n; i++) s = whirl_triplets_add(&t, i, j, a[j * n + i]);
+  if (!s) s = whirl_csc_from_triplets(&t, out);
+  whirl_triplets_free(&t);
+  return s;
+}
+
+whirl_status whirl_modal_solve_projected(const whirl_system *sys, const whirl_modal_opts *opts,
+                                         const whirl_modal_basis *b, whirl_modes **out,
+                                         whirl_error *err) {
+  whirl_error_clear(err);
+  if (!out) return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "modal: NULL output");
+  *out = NULL;
+  whirl_status s = check_input(sys, opts, err);
+  if (s) return s;
+  if (!b || b->n != sys->n || b->r == 0 || !b->V)
+    return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "modal: empty or mismatched basis");
+  size_t n = sys->n, r = b->r;
+  whirl_modal_problem p, q;
+  memset(&q, 0, sizeof q);
+  if ((s = problem_init(&p, sys, opts->speed, err))) return s;
+  whirl_modal_eigs er, e;
+  memset(&er, 0, sizeof er);
+  memset(&e, 0, sizeof e);
+  whirl_modal_stats stats;
+  memset(&stats, 0, sizeof stats);
+  stats.n_dof = n;
+  stats.method = (int)WHIRL_MODAL_DENSE;
+  double *Dr = malloc(r * r * sizeof *Dr), *u = malloc(n * sizeof *u), *Mu = malloc(n * sizeof *Mu);
+  double *yr = malloc(2 * r * sizeof *yr), *x = malloc(2 * n * sizeof *x);
+  sort_key *sel = NULL;
+  if (!Dr || !u || !Mu || !yr || !x) goto nomem;
+  for (size_t k = 0; k < r * r; k++) Dr[k] = b->Cr[k] + opts->speed * b->Gr[k];
+
+  /* The reduced problem: n = r, no DOF scaling (V is M-orthonormal, so
+   * Vᵀ M V = I to rounding). */
+  q.sys = sys;
+  q.n = r;
+  q.speed = opts->speed;
+  if ((s = dense_to_csc(b->Mr, r, &q.M)) || (s = dense_to_csc(Dr, r, &q.D)) ||
+      (s = dense_to_csc(b->Kr, r, &q.K)))
+    goto lib;
+  q.norm_M = csc_norm1(&q.M);
+  q.norm_D = csc_norm1(&q.D);
+  q.norm_K = csc_norm1(&q.K);
+  q.omega_scale = (q.norm_K > 0.0 && q.norm_M > 0.0) ? sqrt(q.norm_K / q.norm_M) : p.omega_scale;
+  q.symmetric = whirl_csc_nnz(&q.D) == 0 && csc_symmetric(&q.M) && csc_symmetric(&q.K);
+  /* Rigid motions of the full problem in the basis coordinates c = Vᵀ M u
+   * (u = S ũ physical); kept only when every one lies in span V (to 1e-8 in
+   * the M-norm), else the reduced problem has no exact null space. */
+  if (p.n_rigid > 0) {
+    q.rigid = malloc(r * p.n_rigid * sizeof *q.rigid);
+    if (!q.rigid) goto nomem;
+    int inside = 1;
+    for (size_t j = 0; j < p.n_rigid && inside; j++) {
+      for (size_t i = 0; i < n; i++) u[i] = p.dof_scale[i] * p.rigid[j * n + i];
+      whirl_csc_gemv(&sys->M, 1.0, u, 0.0, Mu);
+      double *c = q.rigid + j * r, umu = 0.0;
+      for (size_t i = 0; i < n; i++) umu += u[i] * Mu[i];
+      double cc = 0.0;
+      for (size_t k = 0; k < r; k++) {
+        double acc = 0.0;
+        for (size_t i = 0; i < n; i++) acc += b->V[k * n + i] * Mu[i];
+        c[k] = acc;
+        cc += acc * acc;
+      }
+      inside = umu > 0.0 && umu - cc <= 1e-8 * umu; /* ‖u - V c‖²_M = uᵀ M u - ‖c‖² */
+    }
+    if (inside) q.n_rigid = q.n_null = p.n_rigid;
+    else {
+      free(q.rigid);
+      q.rigid = NULL;
+    }
+  }
+  int sym = q.symmetric;
+  s = backends[sym][0](&q, opts->n_modes, 0.0, &er, &stats, err);
+  if (sym && s == WHIRL_EUNSUPPORTED) {
+    whirl_error_clear(err);
+    sym = 0;
+    s = backends[0][0](&q, opts->n_modes, 0.0, &er, &stats, err);
+  }
+  if (s) goto fail;
+  stats.symmetric = sym;
+  stats.n_dof = n;
+  /* Lift the n_modes smallest |λ| (what modal_finish selects; lifting all
+   * 2r would cost O(n r²)): ũ = S⁻¹ V y in the full problem's scaled DOFs. */
+  sel = malloc((er.count ? er.count : 1) * sizeof *sel);
+  if (!sel) goto nomem;
+  for (size_t k = 0; k < er.count; k++) {
+    sel[k].k1 = cabs(er.lambda[k]);
+    sel[k].k2 = 0.0;
+    sel[k].idx = k;
+  }
+  qsort(sel, er.count, sizeof *sel, cmp_key);
+  size_t n_lift = er.count;
+  if (opts->n_modes > 0 && opts->n_modes < n_lift) n_lift = opts->n_modes;
+  if ((s = whirl_modal_eigs_init(&e, n, n_lift))) goto lib;
+  /* one product V [Re Y | Im Y] (n x 2 n_lift) */
+  free(yr);
+  free(x);
+  yr = malloc(2 * r * (n_lift ? n_lift : 1) * sizeof *yr);
+  x = malloc(2 * n * (n_lift ? n_lift : 1) * sizeof *x);
+  if (!yr || !x) goto nomem;
+  for (size_t kk = 0; kk < n_lift; kk++) {
+    const double complex *y = er.u + sel[kk].idx * r;
+    for (size_t j = 0; j < r; j++) {
+      yr[2 * kk * r + j] = creal(y[j]);
+      yr[(2 * kk + 1) * r + j] = cimag(y[j]);
+    }
+  }
+  if (n_lift > 0)
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)(2 * n_lift), (int)r, 1.0, b->V,
+                (int)n, yr, (int)r, 0.0, x, (int)n);
+  for (size_t kk = 0; kk < n_lift; kk++) {
+    double *xr = x + 2 * kk * n, *xi = xr + n;
+    for (size_t i = 0; i < n; i++) {
+      xr[i] /= p.dof_scale[i];
+      xi[i] /= p.dof_scale[i];
+    }
+    if ((s = whirl_modal_eigs_push(&e, er.lambda[sel[kk].idx], xr, xi, 1.0, 1))) goto lib;
+  }
+  s = modal_finish(&p, &e, opts->n_modes, &stats, out, err);
+  goto done;
+lib:
+  if (s == WHIRL_ENOMEM) goto nomem;
+  s = whirl_error_set(err, s, NULL, 0, 0, "modal: projected solve failed (%s)", whirl_status_string(s));
+  goto fail;
+nomem:
+  s = whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "modal: out of memory");
+fail:
+done:
+  free(Dr);
+  free(u);
+  free(Mu);
+  free(yr);
+  free(x);
+  free(sel);
+  whirl_modal_eigs_free(&er);
+  whirl_modal_eigs_free(&e);
+  q.sys = NULL;
+  problem_free(&q);
+  problem_free(&p);
+  return s;
 }

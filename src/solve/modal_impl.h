@@ -254,6 +254,26 @@ whirl_status whirl_modal_symmetric_sparse_eigs(const whirl_modal_problem *p, siz
                                                double shift, whirl_modal_eigs *out,
                                                whirl_modal_stats *stats, whirl_error *err);
 
+/* A reduced basis for whirl_modal_solve_projected (src/solve/campbell_reduced.c
+ * builds it): r real vectors over the live DOFs, M-orthonormal, and the
+ * projections Vᵀ A V of M, C, G, K of the system they are used with. */
+typedef struct whirl_modal_basis {
+  size_t n, r;                     /* live DOFs, basis vectors */
+  const double *V;                 /* n x r column-major, physical units, Vᵀ M V = I */
+  const double *Mr, *Cr, *Gr, *Kr; /* r x r column-major */
+} whirl_modal_basis;
+
+/* Rayleigh-Ritz: the modes of the projected quadratic problem
+ * (λ² Mr + λ (Cr + Ω Gr) + Kr) y = 0, solved densely (the dense back ends,
+ * reentrant: no ARPACK), lifted to u = V y and reported exactly as
+ * whirl_modal_solve reports them (selection, order, type, whirl, shapes).
+ * The full problem's rigid motions are deflated when they lie in span V.
+ * No accuracy claim: the caller checks the residuals (the Campbell driver's
+ * certificate, docs/campbell.md). */
+whirl_status whirl_modal_solve_projected(const whirl_system *sys, const whirl_modal_opts *opts,
+                                         const whirl_modal_basis *b, whirl_modes **out,
+                                         whirl_error *err);
+
 /* Test hook: whirl_modal_solve with the symmetric back ends disabled, so a
  * test can compare both formulations on one model. */
 whirl_status whirl_modal_solve_general(const whirl_system *sys, const whirl_modal_opts *opts,

@@ -1,0 +1,205 @@
+/* whirl: the reduced basis of the Campbell sweep (docs/campbell.md,
+ * "Reduced-basis sweep") — an M-orthonormal real basis V of the mode shapes
+ * of full solves at anchor speeds, and its projections Vᵀ A V.
+ *
+ * The modes of M q'' + (C + Ω G) q' + K q = 0 over a speed range span a
+ * subspace that changes slowly with Ω: at every speed the wanted
+ * eigenvectors are close to combinations of the eigenvectors at a few
+ * anchor speeds.  Rayleigh-Ritz on span V (the real and imaginary parts of
+ * the anchors' shapes, so the projected problem stays real) gives, per
+ * speed, a dense quadratic problem of size r ~ 100 instead of 6000, solved by
+ * LAPACK (reentrant: parallel over speeds, unlike ARPACK).  Its accuracy is
+ * not assumed: the driver (src/solve/campbell.c) checks every wanted mode's
+ * first-order error estimate ‖P(λ)u‖ / |uᴴP'(λ)u| on the full matrices and
+ * adds a full solve where it is too large (enrichment).
+ *
+ * Cost of adding k vectors to a basis of r: k sparse products with each of
+ * M, C, G, K and O(n r k) for the Gram-Schmidt and the new rows and columns
+ * of the projections (A V is kept, so old entries are never recomputed). */
+#include "solve/campbell_impl.h"
+
+#include <cblas.h>
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* A new vector whose M-norm after orthogonalisation against V is below this
+ * fraction of its M-norm before is already in span V (to the accuracy its
+ * direction carries) and is dropped. */
+#define CAMPBELL_RB_DROP 1e-8
+
+void campbell_rb_free(campbell_rb *rb) {
+  free(rb->V);
+  free(rb->AV);
+  free(rb->Ar);
+  free(rb->packed);
+  memset(rb, 0, sizeof *rb);
+}
+
+static whirl_status rb_grow(campbell_rb *rb, size_t need) {
+  if (need <= rb->cap) return WHIRL_OK;
+  size_t cap = rb->cap ? 2 * rb->cap : 64, n = rb->n;
+  while (cap < need) cap *= 2;
+  double *V = realloc(rb->V, n * cap * sizeof *V);
+  if (!V) return WHIRL_ENOMEM;
+  rb->V = V;
+  double *AV = malloc(4 * n * cap * sizeof *AV), *Ar = calloc(4 * cap * cap, sizeof *Ar);
+  double *packed = malloc(4 * cap * cap * sizeof *packed);
+  if (!AV || !Ar || !packed) {
+    free(AV);
+    free(Ar);
+    free(packed);
+    return WHIRL_ENOMEM;
+  }
+  for (int a = 0; a < 4; a++) {
+    if (rb->AV) memcpy(AV + (size_t)a * n * cap, rb->AV + (size_t)a * n * rb->cap, n * rb->r * sizeof *AV);
+    for (size_t j = 0; j < rb->r; j++)
+      for (size_t i = 0; i < rb->r; i++)
+        Ar[(size_t)a * cap * cap + j * cap + i] = rb->Ar[(size_t)a * rb->cap * rb->cap + j * rb->cap + i];
+  }
+  free(rb->AV);
+  free(rb->Ar);
+  free(rb->packed);
+  rb->AV = AV;
+  rb->Ar = Ar;
+  rb->packed = packed;
+  rb->cap = cap;
+  return WHIRL_OK;
+}
+
+/* The four matrices in the order of AV / Ar: M, C, G, K. */
+static const whirl_csc *rb_mat(const whirl_system *sys, int a) {
+  switch (a) {
+  case 0: return &sys->M;
+  case 1: return &sys->C;
+  case 2: return &sys->G;
+  default: return &sys->K;
+  }
+}
+
+/* Append v (n, overwritten) when it adds a direction; w: n scratch.
+ *
+ * Novelty is judged in two norms.  The M-norm alone is not enough for a
+ * model with light, stiff parts (a light shaft between bearings): an
+ * eigenvector's component along the shaft's own deformation is tiny in M
+ * (the shaft has almost no mass) but carries stiffness forces comparable to
+ * the bearings', so dropping it leaves a Ritz residual ‖K δ‖ far above the
+ * eigenvalue accuracy (measured 2e-3 relative on the meshed veering rotor).
+ * The vector is dropped only when both its M-norm and its K-image shrink
+ * below CAMPBELL_RB_DROP of their size before the orthogonalisation.  It is
+ * orthogonalised in M (classical Gram-Schmidt, repeated while a pass removes
+ * more than half of what is left, at most 4 passes: "twice is enough" needs
+ * the repetition under heavy cancellation), so Vᵀ M V = I up to the loss of
+ * orthogonality of a K-only direction; the projections are computed, never
+ * assumed. */
+static whirl_status rb_append(campbell_rb *rb, const whirl_system *sys, double *v, double *w) {
+  size_t n = rb->n, r = rb->r;
+  whirl_status s = rb_grow(rb, r + 1);
+  if (s) return s;
+  const double *MV = rb->AV; /* block 0 = M V */
+  whirl_csc_gemv(&sys->M, 1.0, v, 0.0, w);
+  double n0 = cblas_ddot((int)n, v, 1, w, 1);
+  if (!(n0 > 0.0) || !isfinite(n0)) return WHIRL_OK; /* no mass: not a direction of the pencil */
+  whirl_csc_gemv(&sys->K, 1.0, v, 0.0, w);
+  double k0 = cblas_dnrm2((int)n, w, 1);
+  double c[1024], *cv = r + 1 <= 1024 ? c : malloc((r + 1) * sizeof *cv);
+  if (!cv) return WHIRL_ENOMEM;
+  double n1 = n0;
+  for (int pass = 0; pass < 4 && r > 0; pass++) {
+    /* c = (M V)ᵀ v, v -= V c: M-orthogonal to V */
+    cblas_dgemv(CblasColMajor, CblasTrans, (int)n, (int)r, 1.0, MV, (int)n, v, 1, 0.0, cv, 1);
+    cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)r, -1.0, rb->V, (int)n, cv, 1, 1.0, v, 1);
+    whirl_csc_gemv(&sys->M, 1.0, v, 0.0, w);
+    double nn = cblas_ddot((int)n, v, 1, w, 1);
+    int again = nn < 0.25 * n1;
+    n1 = nn;
+    if (pass >= 1 && !again) break;
+  }
+  if (cv != c) free(cv);
+  whirl_csc_gemv(&sys->K, 1.0, v, 0.0, w);
+  double k1 = cblas_dnrm2((int)n, w, 1);
+  int new_m = n1 > CAMPBELL_RB_DROP * CAMPBELL_RB_DROP * n0;
+  int new_k = k0 > 0.0 && k1 > CAMPBELL_RB_DROP * k0;
+  if (!(n1 > 0.0) || !(new_m || new_k)) return WHIRL_OK;
+  double sc = 1.0 / sqrt(n1);
+  double *vn = rb->V + r * n;
+  for (size_t i = 0; i < n; i++) vn[i] = sc * v[i];
+  /* A v_new for the four matrices, then the new column and row of each Ar */
+  size_t cap = rb->cap;
+  for (int a = 0; a < 4; a++) {
+    double *AVa = rb->AV + (size_t)a * n * cap, *Ara = rb->Ar + (size_t)a * cap * cap;
+    whirl_csc_gemv(rb_mat(sys, a), 1.0, vn, 0.0, AVa + r * n);
+    /* column r: Vᵀ (A v_new) over rows 0..r; row r: v_newᵀ (A V) over columns 0..r-1 */
+    cblas_dgemv(CblasColMajor, CblasTrans, (int)n, (int)(r + 1), 1.0, rb->V, (int)n, AVa + r * n, 1, 0.0,
+                Ara + r * cap, 1);
+    if (r > 0)
+      cblas_dgemv(CblasColMajor, CblasTrans, (int)n, (int)r, 1.0, AVa, (int)n, vn, 1, 0.0, w, 1);
+    for (size_t j = 0; j < r; j++) Ara[j * cap + r] = w[j];
+  }
+  rb->r = r + 1;
+  return WHIRL_OK;
+}
+
+whirl_status campbell_rb_add(campbell_rb *rb, const whirl_system *sys, const whirl_modes *m) {
+  size_t n = sys->n;
+  if (rb->n == 0) {
+    rb->n = n;
+    rb->kval = sys->K.val;
+    rb->cval = sys->C.val;
+    rb->gval = sys->G.val;
+    rb->mval = sys->M.val;
+  }
+  if (rb->n != n) return WHIRL_EINVAL;
+  double *v = malloc(2 * n * sizeof *v);
+  if (!v) return WHIRL_ENOMEM;
+  whirl_status s = WHIRL_OK;
+  for (size_t k = 0; !s && k < m->n_modes; k++) {
+    const double complex *u = m->shape + k * m->n_full;
+    for (int part = 0; !s && part < 2; part++) {
+      for (size_t i = 0; i < n; i++) {
+        double complex z = u[sys->full_of_live[i]];
+        v[i] = part ? cimag(z) : creal(z);
+      }
+      s = rb_append(rb, sys, v, v + n);
+    }
+  }
+  free(v);
+  /* packed r x r copies for whirl_modal_basis */
+  size_t r = rb->r, cap = rb->cap;
+  for (int a = 0; !s && a < 4; a++)
+    for (size_t j = 0; j < r; j++)
+      memcpy(rb->packed + (size_t)a * r * r + j * r, rb->Ar + (size_t)a * cap * cap + j * cap, r * sizeof *rb->packed);
+  return s;
+}
+
+whirl_status campbell_rb_solve(const campbell_rb *rb, const whirl_system *sys, const whirl_modal_opts *mo,
+                               whirl_modes **out, whirl_error *err) {
+  size_t n = rb->n, r = rb->r;
+  whirl_modal_basis b = {.n = n, .r = r, .V = rb->V};
+  double *local = NULL;
+  if (sys->K.val == rb->kval && sys->C.val == rb->cval && sys->G.val == rb->gval && sys->M.val == rb->mval) {
+    b.Mr = rb->packed;
+    b.Cr = rb->packed + r * r;
+    b.Gr = rb->packed + 2 * r * r;
+    b.Kr = rb->packed + 3 * r * r;
+  } else {
+    /* A system of this speed only (speed-dependent bearings): project its
+     * own matrices, Vᵀ A V, O(r nnz + n r²) per matrix. */
+    local = malloc((4 * r * r + n * r) * sizeof *local);
+    if (!local) return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "campbell: out of memory");
+    double *AV = local + 4 * r * r;
+    for (int a = 0; a < 4; a++) {
+      for (size_t j = 0; j < r; j++) whirl_csc_gemv(rb_mat(sys, a), 1.0, rb->V + j * n, 0.0, AV + j * n);
+      cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)r, (int)r, (int)n, 1.0, rb->V, (int)n, AV,
+                  (int)n, 0.0, local + (size_t)a * r * r, (int)r);
+    }
+    b.Mr = local;
+    b.Cr = local + r * r;
+    b.Gr = local + 2 * r * r;
+    b.Kr = local + 3 * r * r;
+  }
+  whirl_status s = whirl_modal_solve_projected(sys, mo, &b, out, err);
+  free(local);
+  return s;
+}
