@@ -260,13 +260,21 @@ typedef struct whirl_offset {
 
 /* Initial offsets as the rotor would take them when pushed: for each term,
  * the static deflection under a point load at (node, dof) of the tangent
- * system at the static operating point (whirl_system_linearize there),
- * scaled so that (node, dof) moves by value; the terms' shapes add into
- * q_offset (n_full, accumulated).  A flexible rotor displaced this way
- * starts without the shaft's high modes that displacing one node alone
+ * system at the static operating point at spin speed `speed` [rad/s]
+ * (whirl_static_solve_nonlinear_at, then whirl_system_linearize there, with
+ * speed-dependent bearings at that speed), scaled so that (node, dof) moves
+ * by value; the terms' shapes add into q_offset (n_full, accumulated).  Pass
+ * the transient's speed0: a rotor on oil films has no operating point and no
+ * film stiffness at rest, and at speed the film's cross-coupled stiffness
+ * turns the push (an x push also moves y).  A flexible rotor displaced this
+ * way starts without the shaft's high modes that displacing one node alone
  * would excite (they would force IDA to resolve them).  WHIRL_ESINGULAR
  * when the rotor is free in that direction (no support: use a rigid
- * translation instead). */
+ * translation instead); the static solve's error (WHIRL_ENOCONV, ...) when
+ * there is no operating point at that speed. */
+whirl_status whirl_transient_static_offset_at(const whirl_system *sys, double speed, const whirl_offset *terms,
+                                              size_t n_terms, double *q_offset, whirl_error *err);
+/* The same at speed 0 (rotors whose supports do not depend on the speed). */
 whirl_status whirl_transient_static_offset(const whirl_system *sys, const whirl_offset *terms, size_t n_terms,
                                            double *q_offset, whirl_error *err);
 

@@ -33,7 +33,8 @@ static const cli_option transient_options[] = {
     {"constant-speed", 0, "hold the spin at speed0 (no spin equation)"},
     {"offset", 1,
      "initial offset NODE:DOF:VALUE[,...] (DOF x y z tx ty tz, VALUE in m or rad: 5e-4, 0.5mm): the rotor as "
-     "pushed there (static deflection under a point load); all:x:VALUE translates every node"},
+     "pushed there (static deflection under a point load, about the operating point at speed0); all:x:VALUE "
+     "translates every node"},
     {"probe", 1, "node ids to record, comma-separated (default: the unbalance nodes, else all model nodes)"},
     {"linear", 0, "linearise the nonlinear elements at the operating point and integrate the linear model"},
     {"method", 1, "linear solver: auto (default), dense or klu"},
@@ -165,9 +166,11 @@ static int dof_index(const char *s, size_t len) {
 }
 
 /* "NODE:DOF:VALUE[,...]" or "all:DOF:VALUE" into a full-DOF offset vector:
- * NODE terms are the static deflection under a point load there
- * (whirl_transient_static_offset), all: is a rigid translation of every node. */
-static int parse_offsets(const char *text, const whirl_model *md, const whirl_system *sys, double *off) {
+ * NODE terms are the static deflection under a point load there, about the
+ * operating point at speed0 (whirl_transient_static_offset_at), all: is a
+ * rigid translation of every node. */
+static int parse_offsets(const char *text, const whirl_model *md, const whirl_system *sys, double speed0,
+                         double *off) {
   size_t cap = 1;
   for (const char *q = text; *q; q++) cap += *q == ',';
   whirl_offset *terms = malloc(cap * sizeof *terms);
@@ -224,7 +227,8 @@ static int parse_offsets(const char *text, const whirl_model *md, const whirl_sy
   if (!rc && n) {
     whirl_error err;
     whirl_error_clear(&err);
-    if (whirl_transient_static_offset(sys, terms, n, off, &err) != WHIRL_OK) {
+    /* pushed at the initial speed: a rotor on oil films has no stiffness at rest */
+    if (whirl_transient_static_offset_at(sys, speed0, terms, n, off, &err) != WHIRL_OK) {
       fprintf(stderr, "whirl transient: --offset: %s%s\n", err.message,
               err.code == WHIRL_ESINGULAR ? " (the rotor is free there: use all:DOF:VALUE for a rigid translation)"
                                           : "");
@@ -647,15 +651,9 @@ static int run_transient(const cli_command *cmd, const cli_args *args) {
     rc = WHIRL_EXIT_FAIL;
     goto done;
   }
-  if ((v = cli_get(cmd, args, "offset")) && (rc = parse_offsets(v, model, sys, off))) goto done;
-  rc = (v = cli_get(cmd, args, "probe")) ? parse_probes(v, model, &probes, &n_probes)
-                                         : default_probes(model, &probes, &n_probes);
-  if (rc) goto done;
-  o.q_offset = off;
-  o.probes = probes;
-  o.n_probes = n_probes;
   /* the model's unbalances, harmonic loads, base motion and operating speed;
-   * the command line overrides the speed */
+   * the command line overrides the speed (before the offsets, which push the
+   * rotor about its operating point at speed0) */
   if (whirl_transient_opts_from_model(model, sys, &o, &mloads, &err) != WHIRL_OK) {
     if (!err.file[0] && err.line > 0) snprintf(err.file, sizeof err.file, "%s", path);
     cli_report(&err);
@@ -663,6 +661,13 @@ static int run_transient(const cli_command *cmd, const cli_args *args) {
     goto done;
   }
   if (have_speed0) o.speed0 = cli_speed0;
+  if ((v = cli_get(cmd, args, "offset")) && (rc = parse_offsets(v, model, sys, o.speed0, off))) goto done;
+  rc = (v = cli_get(cmd, args, "probe")) ? parse_probes(v, model, &probes, &n_probes)
+                                         : default_probes(model, &probes, &n_probes);
+  if (rc) goto done;
+  o.q_offset = off;
+  o.probes = probes;
+  o.n_probes = n_probes;
   progress_ctx pc = {cli_show_progress(cmd, args), -1};
   o.progress = progress;
   o.progress_ctx = &pc;
@@ -726,7 +731,9 @@ const cli_command cli_cmd_transient = {
     "drive - resisting torques, plus the unbalance reaction), from the static operating\n"
     "point at speed0 plus --offset, until --t-end.  An offset\n"
     "NODE:x:V starts the rotor as if pushed at NODE until it moved by V (the static\n"
-    "deflection under a point load, so a flexible shaft starts smooth); all:x:V\n"
+    "deflection under a point load of the system linearised at the operating point\n"
+    "at speed0, so a flexible shaft starts smooth and oil films push back with their\n"
+    "stiffness at that speed); all:x:V\n"
     "translates every node by V.  A free\n"
     "spin-down stops when the speed reaches 0.  --linear integrates the model with its\n"
     "nonlinear elements linearised at the operating point and speed0 (same file, for\n"

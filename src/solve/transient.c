@@ -841,16 +841,39 @@ static whirl_status setup_ctx(tran_ctx *c, const whirl_system *sys, const whirl_
 
 whirl_status whirl_transient_static_offset(const whirl_system *sys, const whirl_offset *terms, size_t n_terms,
                                            double *q_offset, whirl_error *err) {
+  return whirl_transient_static_offset_at(sys, 0.0, terms, n_terms, q_offset, err);
+}
+
+whirl_status whirl_transient_static_offset_at(const whirl_system *sys, double speed, const whirl_offset *terms,
+                                              size_t n_terms, double *q_offset, whirl_error *err) {
+  if (!sys || (n_terms && (!terms || !q_offset)))
+    return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "offset: no system or no terms");
+  if (!isfinite(speed)) return whirl_error_set(err, WHIRL_EINVAL, NULL, 0, 0, "offset: non-finite speed");
   whirl_static_result *op = NULL, *def = NULL;
   whirl_system *lin = NULL;
+  /* K, C of speed-dependent bearings at that speed (as the transient's set-up) */
+  whirl_system_view sp;
+  if (whirl_system_view_at_speed(sys, speed, &sp))
+    return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "transient: out of memory");
   double *f = calloc(sys->n + 1, sizeof *f);
-  if (!f) return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "transient: out of memory");
+  if (!f) {
+    whirl_system_view_free(&sp);
+    return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "transient: out of memory");
+  }
   whirl_status s = WHIRL_OK;
-  const whirl_system *tan = sys;
+  const whirl_system *tan = &sp.sys;
   if (sys->n_nl) {
-    if ((s = whirl_static_solve_nonlinear(sys, NULL, &op, NULL, err)) ||
-        (s = whirl_system_linearize(sys, op->q, 0.0, &lin, err)))
+    /* the tangent at the operating point at `speed`: an oil film has a
+     * stiffness (and a load capacity) only while the journal spins */
+    if ((s = whirl_static_solve_nonlinear_at(&sp.sys, NULL, speed, &op, NULL, err))) {
+      char m[WHIRL_ERROR_MSG_MAX];
+      snprintf(m, sizeof m, "%s", err ? err->message : "");
+      if (err)
+        whirl_error_set(err, s, err->file[0] ? err->file : NULL, err->line, err->col,
+                        "offset: no static operating point at %.6g rad/s to push from: %.400s", speed, m);
       goto done;
+    }
+    if ((s = whirl_system_linearize(&sp.sys, op->q, speed, &lin, err))) goto done;
     tan = lin;
   }
   for (size_t k = 0; k < n_terms && !s; k++) {
@@ -880,6 +903,7 @@ done:
   whirl_static_result_free(def);
   whirl_static_result_free(op);
   whirl_system_free(lin);
+  whirl_system_view_free(&sp);
   free(f);
   return s;
 }
