@@ -71,10 +71,13 @@ static void test_cel(void **state) {
 static void test_zero_tilt_vs_contour(void **state) {
   (void)state;
   const double disp[][3] = {{0, 0, 0}, {0.5e-3, 0.2e-3, 0.3e-3}, {1.1e-3, 0, -0.8e-3}, {-0.3e-3, 0.6e-3, 2.5e-3}};
+  /* rings, alternating: 1-ring stacks cannot alternate; 4+4 alternating
+   * (170 ms per evaluation) is covered by test_stiffness5 */
+  const int cases[6][2] = {{1, 0}, {2, 0}, {3, 0}, {4, 0}, {2, 1}, {3, 1}};
   double worst = 0.0;
-  for (int n = 1; n <= 4; n++)
-    for (int alt = 0; alt < 2; alt++)
+  for (int c = 0; c < 6; c++)
       for (size_t d = 0; d < sizeof disp / sizeof disp[0]; d++) {
+        int n = cases[c][0], alt = cases[c][1];
         whirl_magnet_stack_spec s = seed_spec(n, alt, 1e-3);
         double t[2] = {0, 0}, f[3], T[3], f2[3], T2[3];
         whirl_error err;
@@ -86,8 +89,8 @@ static void test_zero_tilt_vs_contour(void **state) {
           worst = fmax(worst, fabs(T[i] - T2[i]) / ts);
         }
       }
-  printf("zero tilt, 1..4 rings same/alternating, 4 displacements: max rel. difference to the contour "
-         "model %.2e\n",
+  printf("zero tilt, 1..4 rings same, 2 and 3 alternating, 4 displacements: max rel. difference to the "
+         "contour model %.2e\n",
          worst);
   assert_true(worst < 1e-8);
 }
