@@ -48,6 +48,9 @@ extern "C" {
 #define WHIRL_CAMPBELL_REFINE_DEPTH 8   /* bisection levels per user interval */
 #define WHIRL_CAMPBELL_POLISH_ITER 6    /* re-solves per crossing / critical speed / veering */
 #define WHIRL_CAMPBELL_MAX_SPEEDS 100000 /* safety limit on user speeds */
+#define WHIRL_CAMPBELL_RB_TOL 1e-6      /* reduced basis: certificate |δλ| / |λ| of every wanted mode */
+#define WHIRL_CAMPBELL_RB_MAX_FULL 16   /* reduced basis: full solves for the basis before the
+                                           failing points are solved fully */
 
 /* Progress report: `done` of `total` modal solves so far (total grows when
  * refinement adds speeds).  Called from one thread only. */
@@ -87,7 +90,7 @@ typedef struct whirl_campbell_opts {
   whirl_campbell_solver solver; /* AUTO (default), FULL or REDUCED */
   double rb_tol;            /* REDUCED: a reduced solve is accepted when every wanted mode has
                                |δλ| / |λ| <= rb_tol (first-order error estimate on the full
-                               matrices); 0 = 1e-8 */
+                               matrices); 0 = WHIRL_CAMPBELL_RB_TOL */
   size_t rb_max_full;       /* REDUCED: full solves that may enrich the basis (anchors included);
                                points still failing after that are solved fully; 0 = 16 */
 } whirl_campbell_opts;

@@ -228,6 +228,7 @@ static void pt_reset(campbell_pt *p) {
   p->n = p->mac_nr = 0;
   p->mac_speed = NAN;
   p->cert = 0.0;
+  p->n_circ = 0;
   p->status = WHIRL_OK;
 }
 
@@ -299,6 +300,7 @@ static void solve_point(const whirl_system *sys_shared, const double *weight, si
       e[k] = e[k + 1] = fmax(e[k], e[k + 1]) + 0.5 * cabs(m->mode[k].lambda - m->mode[k + 1].lambda);
       average_pair(&m->mode[k], &m->mode[k + 1]);
       (*n_circular)++;
+      p->n_circ++;
     }
   }
   for (size_t k = 0; k < n; k++) p->err_hz[k] = e[k] / (2.0 * WHIRL_PI);
@@ -684,7 +686,8 @@ whirl_status whirl_campbell_solve(const whirl_system *sys, const whirl_campbell_
     total += n_new;
   }
   c->stats.n_unresolved = tr.n_ambiguous;
-  c->stats.n_circular = run.n_circular;
+  c->stats.n_circular = 0; /* over the points kept (a rejected reduced solve does not count) */
+  for (size_t i = 0; i < sw.n; i++) c->stats.n_circular += sw.pt[i]->n_circ;
   c->stats.basis_dim = run.rb.r;
   c->stats.method = sw.pt[0]->stats.method; /* what the modal solver chose at the first speed */
   if ((s = campbell_result(&sw, &tr, &par, c))) goto fail_status;

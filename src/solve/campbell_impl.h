@@ -114,6 +114,7 @@ typedef struct campbell_pt {
   double cert;           /* reduced solves: max over the wanted modes of |δλ| / |λ| (error
                             estimate above, before the circular-basis averaging) [-]; 0 full */
   whirl_modes *keep;     /* anchor solves: the double-precision modes until added to the basis */
+  size_t n_circ;         /* degenerate pairs put into the circular basis at this point */
   whirl_status status;   /* solve result */
   whirl_error err;       /* when status != WHIRL_OK */
 } campbell_pt;
@@ -146,12 +147,6 @@ typedef struct campbell_tracks {
 void campbell_pt_free(campbell_pt *p);
 
 /* ---- reduced basis (src/solve/campbell_reduced.c) ----------------------- */
-
-/* Defaults: certificate tolerance on the relative error estimate of every
- * wanted mode of a reduced solve, and the full solves allowed for the basis
- * before failing points are solved fully (docs/campbell.md). */
-#define WHIRL_CAMPBELL_RB_TOL 1e-6
-#define WHIRL_CAMPBELL_RB_MAX_FULL 16
 
 typedef struct campbell_rb {
   size_t n, r, cap;      /* live DOFs, basis vectors, allocated columns */

@@ -105,5 +105,22 @@ run "$WHIRL" campbell "$J" --speeds 0:12000rpm:5 --modes 3 --json --fmax 150Hz -
 run "$WHIRL" campbell "$J" --speeds 0:12000rpm:25 --modes 2 --quiet
 echo "$out" | grep -q "6752.37 rpm" ; check "table lists the critical speed" $?
 
+# --solver: the reduced basis on the Jeffcott rotor (3 live DOFs, x, y, z: the
+# anchors span the space) gives the same branches and critical speed; the
+# stats say which solver ran.
+run "$WHIRL" campbell "$J" --speeds 0:12000rpm:25 --modes 2 --json --quiet --solver reduced
+check "campbell --solver reduced exits 0 ($err)" $rc
+[ "$(echo "$out" | py 'd["stats"]["solver"]')" = reduced ] ; check "stats.solver reduced" $?
+[ "$(echo "$out" | py 'd["stats"]["full_solves"] < 25 and d["stats"]["reduced_solves"] > 0')" = True ]
+check "reduced solves counted" $?
+f=$(echo "$out" | py 'd["modes"][0]["freq_hz"][7]')
+near "$f" 112.5395 0.0001 ; check "reduced: branch at 112.5395 Hz (got $f)" $?
+c=$(echo "$out" | py 'd["critical_speeds"][0]["speed_rpm"]')
+near "$c" 6752.37 0.01 ; check "reduced: critical speed 6752.37 rpm (got $c)" $?
+run "$WHIRL" campbell "$J" --speeds 0:12000rpm:25 --modes 2 --json --quiet --solver full
+[ "$(echo "$out" | py 'd["stats"]["solver"]')" = full ] ; check "stats.solver full" $?
+run "$WHIRL" campbell "$J" --speeds 0:12000rpm:25 --solver fast
+[ $rc -eq 2 ] ; check "--solver fast is a usage error (exit 2, got $rc)" $?
+
 echo "$n_pass passed, $n_fail failed"
 [ $n_fail -eq 0 ]

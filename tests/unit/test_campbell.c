@@ -19,6 +19,7 @@
 
 #include <cjson/cJSON.h>
 
+#include "../../bench/bench_models.h"
 #include "modal_testsys.h"
 #include "whirl/campbell.h"
 #include "whirl/model.h"
@@ -56,6 +57,11 @@ static whirl_system *disk_system(double m, double Jt, double Jp, double k, doubl
   return sys;
 }
 
+static int cmp_pair(const void *x, const void *y) {
+  double a = *(const double *)x, b = *(const double *)y;
+  return (a > b) - (a < b);
+}
+
 static double *linspace(double a, double b, size_t n) {
   double *x = malloc(n * sizeof *x);
   assert_non_null(x);
@@ -63,10 +69,32 @@ static double *linspace(double a, double b, size_t n) {
   return x;
 }
 
-static whirl_campbell *campbell(const whirl_system *sys, const whirl_campbell_opts *o) {
+/* Solver of the closed-form tests: they run twice, with the default (FULL
+ * at these sizes) and with the reduced basis (setup use_reduced), against
+ * the same closed forms and tolerances. */
+static whirl_campbell_solver g_solver = WHIRL_CAMPBELL_SOLVER_AUTO;
+static int use_reduced(void **state) {
+  (void)state;
+  g_solver = WHIRL_CAMPBELL_SOLVER_REDUCED;
+  return 0;
+}
+static int use_default(void **state) {
+  (void)state;
+  g_solver = WHIRL_CAMPBELL_SOLVER_AUTO;
+  return 0;
+}
+
+static whirl_campbell *campbell(const whirl_system *sys, const whirl_campbell_opts *o_in) {
   whirl_campbell *c = NULL;
   whirl_error err;
+  whirl_campbell_opts oo = *o_in, *o = &oo;
+  if (oo.solver == WHIRL_CAMPBELL_SOLVER_AUTO) oo.solver = g_solver;
   whirl_status s = whirl_campbell_solve(sys, o, &c, &err);
+  if (s == WHIRL_OK && oo.solver == WHIRL_CAMPBELL_SOLVER_REDUCED) {
+    assert_int_equal(c->stats.solver, WHIRL_CAMPBELL_SOLVER_REDUCED);
+    assert_true(c->stats.cert_max <= WHIRL_CAMPBELL_RB_TOL);
+    if (o->n_speeds > 2) assert_true(c->stats.n_reduced_solves > 0);
+  }
   if (s != WHIRL_OK) fail_msg("whirl_campbell_solve: %s", err.message);
   return c;
 }
@@ -638,6 +666,183 @@ static void test_bad_arguments(void **state) {
   whirl_system_free(sys);
 }
 
+/* ---- reduced basis on models it genuinely reduces ---------------------------- */
+
+/* The benchmark's stepped shaft (bench/bench_models.h) with 100 elements:
+ * 606 DOF, 10 disks, anisotropic cross-coupled damped bearings, 20 modes
+ * over 0..10000 rpm.  The reduced basis (a few full solves) against the full
+ * solver at every user speed as an independent method: each mode of the
+ * reduced run is certified to |δλ| <= rb_tol |λ| to first order (the
+ * default 1e-6), so its frequency is within rb_tol |λ| / 2π and its damping
+ * ratio ζ = -Re λ / |λ| within 2 rb_tol of the full solver's (whose own
+ * error, ARPACK at 1e-12, is negligible).  Modes are paired in ascending
+ * frequency below the top 5 of the window (where the two windows may hold
+ * different modes).  Same events (crossings, veerings, 1X critical
+ * speeds), and far fewer full solves than speeds. */
+static void test_reduced_vs_full_shaft(void **state) {
+  (void)state;
+  whirl_system *sys = bench_stepped_shaft(100);
+  assert_non_null(sys);
+  const size_t ns = 20;
+  double *W = linspace(0.0, 10000.0 * WHIRL_RPM_TO_RAD_S, ns);
+  whirl_campbell_opts o;
+  whirl_campbell_opts_default(&o);
+  o.speeds = W;
+  o.n_speeds = ns;
+  o.n_modes = 20;
+  o.solver = WHIRL_CAMPBELL_SOLVER_FULL;
+  whirl_campbell *cf = campbell(sys, &o);
+  o.solver = WHIRL_CAMPBELL_SOLVER_AUTO; /* 606 DOF: AUTO picks the reduced basis */
+  whirl_campbell *cr = campbell(sys, &o);
+  assert_int_equal(cr->stats.solver, WHIRL_CAMPBELL_SOLVER_REDUCED);
+  assert_int_equal(cf->stats.solver, WHIRL_CAMPBELL_SOLVER_FULL);
+  const double tol = WHIRL_CAMPBELL_RB_TOL;
+  assert_true(cr->stats.cert_max <= tol);
+  assert_true(cr->stats.n_reduced_solves > 0);
+  assert_true(cr->stats.n_full_solves < ns / 2);
+  assert_int_equal(cr->stats.n_full_solves + cr->stats.n_reduced_solves, cr->n_speeds);
+  size_t compared = 0;
+  for (size_t q = 0; q < ns; q++) {
+    double f[2][64], z[2][64];
+    size_t m[2];
+    const whirl_campbell *cc[2] = {cf, cr};
+    for (int r = 0; r < 2; r++) {
+      size_t s = 0;
+      while (cc[r]->speed[s] != W[q]) s++; /* the user speeds are in both sweeps */
+      double pair[2 * 64];
+      m[r] = 0;
+      for (size_t b = 0; b < cc[r]->n_branches && m[r] < 64; b++) {
+        const whirl_campbell_point *p = whirl_campbell_at(cc[r], b, s);
+        if (isnan(p->freq_hz)) continue;
+        pair[2 * m[r]] = p->freq_hz;
+        pair[2 * m[r] + 1] = p->zeta;
+        m[r]++;
+      }
+      qsort(pair, m[r], 2 * sizeof *pair, cmp_pair);
+      for (size_t k = 0; k < m[r]; k++) {
+        f[r][k] = pair[2 * k];
+        z[r][k] = pair[2 * k + 1];
+      }
+    }
+    size_t mm = m[0] < m[1] ? m[0] : m[1];
+    assert_true(mm > 5);
+    for (size_t k = 0; k + 5 < mm; k++) {
+      /* |λ| >= ω_d: tol |λ| / 2π >= tol f; the rigid torsion (f = 0) is exact in both */
+      double wn = 2 * WHIRL_PI * f[0][k] / sqrt(fmax(1.0 - z[0][k] * z[0][k], 1e-300));
+      if (!(fabs(f[1][k] - f[0][k]) <= tol * wn / (2 * WHIRL_PI)))
+        fail_msg("speed %zu mode %zu: reduced %.15g Hz, full %.15g Hz", q, k, f[1][k], f[0][k]);
+      if (!(fabs(z[1][k] - z[0][k]) <= 2 * tol))
+        fail_msg("speed %zu mode %zu: reduced zeta %.15g, full %.15g", q, k, z[1][k], z[0][k]);
+      compared++;
+    }
+  }
+  assert_true(compared >= 15 * ns);
+  assert_int_equal(cr->n_crossings, cf->n_crossings);
+  assert_int_equal(cr->n_veerings, cf->n_veerings);
+  whirl_campbell_critical *kf = NULL, *kr = NULL;
+  size_t nkf = 0, nkr = 0;
+  unsigned fwd = (1u << WHIRL_WHIRL_FORWARD) | (1u << WHIRL_WHIRL_MIXED);
+  assert_int_equal(whirl_campbell_critical_speeds(cf, NULL, 0, fwd, NULL, 0, 0, &kf, &nkf, NULL), WHIRL_OK);
+  assert_int_equal(whirl_campbell_critical_speeds(cr, NULL, 0, fwd, NULL, 0, 0, &kr, &nkr, NULL), WHIRL_OK);
+  assert_int_equal(nkr, nkf);
+  free(kf);
+  free(kr);
+  /* the enrichment decisions depend on the points' results only: 1 and 2
+   * threads give the same bytes */
+  o.n_threads = 1;
+  whirl_campbell *c1 = campbell(sys, &o);
+  o.n_threads = 2;
+  whirl_campbell *c2 = campbell(sys, &o);
+  whirl_campbell_view v = {0};
+  char *j1 = to_json(c1, &v), *j2 = to_json(c2, &v);
+  assert_string_equal(j1, j2);
+  free(j1);
+  free(j2);
+  whirl_campbell_free(c1);
+  whirl_campbell_free(c2);
+  whirl_campbell_free(cf);
+  whirl_campbell_free(cr);
+  free(W);
+  whirl_system_free(sys);
+}
+
+/* The veering rotor of tests/models/campbell_rigid_veering.yaml with each
+ * rod meshed into 20 elements (246 DOF; the basis from 2 anchors keeps a few
+ * tens of vectors).  Closed form: the rigid body of mass m, inertia Jt, Jp
+ * on isotropic springs k1 at z = -a, k2 at z = +b couples translation and
+ * tilt by kc = k2 b - k1 a, with k = k1 + k2 and kθ = k1 a² + k2 b², i.e.
+ * the backward roots of (k - mν²)(kθ - Jt ν² - Jp Ω ν) = kc² of
+ * backward_root above.  The shaft (3 E I / a³ ~ 1.3e9 N/m against 8e3 N/m
+ * bearings, 0.2 g against 4.8 kg, tests/unit/test_modal_supported.c) moves
+ * them by ~1e-5 relative: REL_RIGID = 1e-4 of the frequency.  The two
+ * backward branches must veer (one veering, no crossing) with the
+ * golden-section minimum gap of the exact quartic to REL_RIGID of their
+ * frequency, through both solvers, and follow the exact roots at every
+ * sample. */
+#define REL_RIGID 1e-4
+static void test_reduced_meshed_veering(void **state) {
+  (void)state;
+  const double m = 4.798, Jt = 6.657e-3, Jp = 6.509e-3, k1 = 8159, k2 = 7707, a = 0.053, b = 0.064;
+  const double k = k1 + k2, kt = k1 * a * a + k2 * b * b, kc = k2 * b - k1 * a;
+  const char *text =
+      "whirl: 1\n"
+      "materials:\n  - {name: light_steel, E: 2.1e11, nu: 0.3, rho: 1.0}\n"
+      "nodes:\n  - {id: 1, z: -0.053}\n  - {id: 2, z: 0.0}\n  - {id: 3, z: 0.064}\n"
+      "rods:\n  - {nodes: [1, 2], od: 0.05, material: light_steel, divisions: 20}\n"
+      "  - {nodes: [2, 3], od: 0.05, material: light_steel, divisions: 20}\n"
+      "masses:\n  - {node: 2, m: 4.798, Jt: 6.657e-3, Jp: 6.509e-3}\n"
+      "bearings:\n"
+      "  - {node: 1, kxx: 8159, kyy: 8159, kzz: 1.0e7, ktor: 1.0e3}\n"
+      "  - {node: 3, kxx: 7707, kyy: 7707}\n";
+  whirl_model *md = NULL;
+  whirl_system *sys = NULL;
+  whirl_error err;
+  if (whirl_model_parse(text, strlen(text), "<meshed>", &md, &err)) fail_msg("parse: %s", err.message);
+  if (whirl_model_validate(md, &err) || whirl_system_assemble(md, &sys, &err)) fail_msg("%s", err.message);
+  whirl_model_free(md);
+  /* golden-section minimum of the exact backward gap on 50..130 rad/s */
+  double lo = 50.0, hi = 130.0, gr = 0.5 * (sqrt(5.0) - 1.0);
+  for (int it = 0; it < 200; it++) {
+    double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
+    if (backward_gap(m, Jt, Jp, k, kt, kc, x1) < backward_gap(m, Jt, Jp, k, kt, kc, x2)) hi = x2;
+    else lo = x1;
+  }
+  double W0 = 0.5 * (lo + hi), g0 = backward_gap(m, Jt, Jp, k, kt, kc, W0) / (2 * WHIRL_PI);
+  double fmean = 0.5 * (backward_root(m, Jt, Jp, k, kt, kc, W0, 0) + backward_root(m, Jt, Jp, k, kt, kc, W0, 1)) /
+                 (2 * WHIRL_PI);
+  double *W = linspace(0.0, 200.0, 41);
+  for (int r = 0; r < 2; r++) {
+    whirl_campbell_opts o;
+    whirl_campbell_opts_default(&o);
+    o.speeds = W;
+    o.n_speeds = 41;
+    o.n_modes = 4;
+    o.solver = r ? WHIRL_CAMPBELL_SOLVER_REDUCED : WHIRL_CAMPBELL_SOLVER_FULL;
+    whirl_campbell *c = campbell(sys, &o);
+    if (r) {
+      assert_true(c->stats.basis_dim < sys->n / 2);
+      assert_true(c->stats.n_full_solves < c->n_speeds / 4);
+    }
+    assert_int_equal(c->n_veerings, 1);
+    assert_int_equal(c->n_crossings, 0);
+    const whirl_campbell_veering *v = &c->veering[0];
+    if (!(fabs(v->gap_hz - g0) <= REL_RIGID * fmean))
+      fail_msg("%s: gap %.10g Hz, closed form %.10g Hz", r ? "reduced" : "full", v->gap_hz, g0);
+    assert_true(v->speed_lo < W0 && W0 < v->speed_hi);
+    for (size_t q = 0; q < c->n_speeds; q++) {
+      double w = c->speed[q];
+      if (w == 0.0) continue;
+      assert_rel(whirl_campbell_at(c, v->mode[0], q)->freq_hz,
+                 backward_root(m, Jt, Jp, k, kt, kc, w, 0) / (2 * WHIRL_PI), REL_RIGID, "lower veering branch");
+      assert_rel(whirl_campbell_at(c, v->mode[1], q)->freq_hz,
+                 backward_root(m, Jt, Jp, k, kt, kc, w, 1) / (2 * WHIRL_PI), REL_RIGID, "upper veering branch");
+    }
+    whirl_campbell_free(c);
+  }
+  free(W);
+  whirl_system_free(sys);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_tilt_disk),
@@ -649,6 +854,15 @@ int main(void) {
       cmocka_unit_test(test_determinism),
       cmocka_unit_test(test_json_and_filter),
       cmocka_unit_test(test_bad_arguments),
+      /* the same closed forms through the reduced basis */
+      cmocka_unit_test_setup_teardown(test_tilt_disk, use_reduced, use_default),
+      cmocka_unit_test_setup_teardown(test_tilt_disk_no_forward_critical, use_reduced, use_default),
+      cmocka_unit_test_setup_teardown(test_jeffcott, use_reduced, use_default),
+      cmocka_unit_test_setup_teardown(test_crossing, use_reduced, use_default),
+      cmocka_unit_test_setup_teardown(test_veering, use_reduced, use_default),
+      cmocka_unit_test_setup_teardown(test_window, use_reduced, use_default),
+      cmocka_unit_test(test_reduced_vs_full_shaft),
+      cmocka_unit_test(test_reduced_meshed_veering),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
