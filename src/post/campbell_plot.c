@@ -85,7 +85,19 @@ static whirl_status draw_by_map(whirl_plot *p, int panel, const whirl_campbell *
   return whirl_plot_line_colored(p, panel, buf->x, buf->y, buf->z, c->n_speeds, &st);
 }
 
-#define LOGDEC_MIN_SPAN 0.02 /* least log-decrement range of the stability panel [-] */
+#define LOGDEC_MIN_SPAN 0.02 /* least log-decrement range of the stability panel and of the
+                                log-decrement colour map [-]; δ ≈ 2π ζ, so the damping-ratio
+                                colour map gets LOGDEC_MIN_SPAN / 2π */
+
+/* Widen [*lo, *hi] to at least `span`, about its middle but never leaving
+ * 0 above the range: an undamped model has |δ| ~ 1e-13 of round-off (seed
+ * 001's magnet rotor), which must neither be zoomed into nor coloured. */
+static void min_span(double *lo, double *hi, double span) {
+  if (*hi - *lo >= span) return;
+  double mid = 0.5 * (*hi + *lo);
+  *lo = fmin(0.0, mid - 0.5 * span);
+  *hi = *lo + span;
+}
 #define LABEL_GAP_PT 9.0 /* least vertical distance between branch labels [pt] */
 #define LABEL_CHAR_PT 5.6 /* width of a label character, 10 pt sans [pt] (estimate) */
 #define LABEL_H_PT 11.0   /* height of a label [pt] (estimate) */
@@ -206,18 +218,28 @@ whirl_status whirl_campbell_figure(const whirl_campbell *c, const whirl_campbell
         dhi = fmax(dhi, d);
       }
     }
-  /* an undamped model has |δ| ~ 1e-10 of round-off: do not zoom into it */
-  if (dhi - dlo < LOGDEC_MIN_SPAN) {
-    double mid = 0.5 * (dhi + dlo);
-    dlo = fmin(0.0, mid - 0.5 * LOGDEC_MIN_SPAN);
-    dhi = dlo + LOGDEC_MIN_SPAN;
-  }
+  /* an undamped model has |δ| ~ 1e-13 of round-off: do not zoom into it */
+  min_span(&dlo, &dhi, LOGDEC_MIN_SPAN);
   double dpad = 0.05 * (dhi - dlo);
   if (!s) s = whirl_plot_limits(p, 1, x0, x1, dlo < 0.0 ? dlo - dpad : 0.0, dhi + dpad);
   int by_map = po->color == WHIRL_CAMPBELL_COLOR_LOGDEC || po->color == WHIRL_CAMPBELL_COLOR_ZETA;
   const char *cbar = po->color == WHIRL_CAMPBELL_COLOR_ZETA ? "damping ratio [-]" : "log decrement [-]";
+  /* colour range: the coloured quantity over the kept branches, with the
+   * same least span as the stability panel (else round-off gets colours) */
+  double clo = HUGE_VAL, chi = -HUGE_VAL;
+  for (size_t b = 0; by_map && b < nb; b++)
+    for (size_t k = 0; (!keep || keep[b]) && k < n; k++) {
+      const whirl_campbell_point *q = whirl_campbell_at(c, b, k);
+      double z = po->color == WHIRL_CAMPBELL_COLOR_ZETA ? q->zeta : q->logdec;
+      if (isfinite(z)) {
+        clo = fmin(clo, z);
+        chi = fmax(chi, z);
+      }
+    }
+  if (clo > chi) clo = chi = 0.0;
+  min_span(&clo, &chi, po->color == WHIRL_CAMPBELL_COLOR_ZETA ? LOGDEC_MIN_SPAN / (2.0 * WHIRL_PI) : LOGDEC_MIN_SPAN);
   for (int panel = 0; by_map && panel < 2 && !s; panel++)
-    s = whirl_plot_colorbar(p, panel, WHIRL_PLOT_VIRIDIS, NAN, NAN, panel == 0 ? cbar : NULL,
+    s = whirl_plot_colorbar(p, panel, WHIRL_PLOT_VIRIDIS, clo, chi, panel == 0 ? cbar : NULL,
                             panel == 0 ? 0u : WHIRL_PLOT_NO_COLORBAR);
 
   /* veering regions, beneath everything */

@@ -22,6 +22,8 @@
 #include "../../bench/bench_models.h"
 #include "modal_testsys.h"
 #include "whirl/campbell.h"
+#include "post/plot_impl.h"
+#include "whirl/plot.h"
 #include "whirl/model.h"
 #include "whirl/system.h"
 #include "whirl/units.h"
@@ -666,6 +668,54 @@ static void test_bad_arguments(void **state) {
   whirl_system_free(sys);
 }
 
+/* ---- plot of an undamped model ------------------------------------------------ */
+
+/* An undamped gyroscopic model has λ = iω exactly, so δ = ζ = 0; the
+ * solver returns |δ| ~ 1e-16 of round-off.  Neither the stability panel nor
+ * the log-decrement / damping colour maps may zoom into it: both get the
+ * least span of src/post/campbell_plot.c (0.02 in δ, 0.02 / 2π in ζ), about
+ * 0, i.e. [-0.01, 0.01] up to the round-off.  Before the fix the colour map
+ * took the data range (-1e-13 .. 7e-13 on seed 001's magnet rotor) and
+ * coloured the branches by round-off. */
+static void test_plot_undamped_roundoff(void **state) {
+  (void)state;
+  whirl_system *sys = disk_system(10.0, 0.05, 0.03, 9.0e5, 2.0e4, 1e9, 1e8);
+  double *W = linspace(0.0, 3000.0, 13);
+  whirl_campbell_opts o;
+  whirl_campbell_opts_default(&o);
+  o.speeds = W;
+  o.n_speeds = 13;
+  o.n_modes = 4;
+  whirl_campbell *c = campbell(sys, &o);
+  double dmax = 0.0;
+  for (size_t i = 0; i < c->n_branches * c->n_speeds; i++)
+    if (isfinite(c->point[i].logdec)) dmax = fmax(dmax, fabs(c->point[i].logdec));
+  assert_true(dmax < 1e-10); /* round-off only */
+  for (int color = WHIRL_CAMPBELL_COLOR_WHIRL; color <= WHIRL_CAMPBELL_COLOR_ZETA; color++) {
+    whirl_campbell_plot_opts po = {.color = (whirl_campbell_color)color};
+    struct whirl_plot *fig = NULL;
+    whirl_campbell_view v = {0};
+    whirl_error err;
+    if (whirl_campbell_figure(c, &v, &po, &fig, &err)) fail_msg("figure: %s", err.message);
+    /* stability panel: [-0.01, 0.01] padded by 5 % of its span */
+    assert_true(fig->panel[1].lim[2] <= -0.01 && fig->panel[1].lim[3] >= 0.01);
+    assert_true(fig->panel[1].lim[3] - fig->panel[1].lim[2] <= 1.1 * 0.02 + 1e-12);
+    if (color != WHIRL_CAMPBELL_COLOR_WHIRL) {
+      double span = color == WHIRL_CAMPBELL_COLOR_ZETA ? 0.02 / (2 * WHIRL_PI) : 0.02;
+      for (int panel = 0; panel < 2; panel++) {
+        double lo = fig->panel[panel].cmin, hi = fig->panel[panel].cmax;
+        if (!(fabs(lo + 0.5 * span) <= 1e-10 && fabs(hi - 0.5 * span) <= 1e-10))
+          fail_msg("colour %d, panel %d: colour range [%g, %g], want [%g, %g]", color, panel, lo, hi,
+                   -0.5 * span, 0.5 * span);
+      }
+    }
+    whirl_plot_free(fig);
+  }
+  whirl_campbell_free(c);
+  free(W);
+  whirl_system_free(sys);
+}
+
 /* ---- reduced basis on models it genuinely reduces ---------------------------- */
 
 /* The benchmark's stepped shaft (bench/bench_models.h) with 100 elements:
@@ -854,6 +904,7 @@ int main(void) {
       cmocka_unit_test(test_determinism),
       cmocka_unit_test(test_json_and_filter),
       cmocka_unit_test(test_bad_arguments),
+      cmocka_unit_test(test_plot_undamped_roundoff),
       /* the same closed forms through the reduced basis */
       cmocka_unit_test_setup_teardown(test_tilt_disk, use_reduced, use_default),
       cmocka_unit_test_setup_teardown(test_tilt_disk_no_forward_critical, use_reduced, use_default),
