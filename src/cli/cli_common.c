@@ -1,6 +1,9 @@
 /* whirl command line: option parsing, error reporting, model loading. */
+#include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 #include "cli/cli_impl.h"
@@ -136,24 +139,48 @@ int cli_linearize(const char *path, whirl_system **sys, double speed, double **q
   return WHIRL_EXIT_OK;
 }
 
+int cli_fail(whirl_status s, whirl_error *err) {
+  if (!err->code) whirl_error_set(err, s, NULL, 0, 0, "out of memory");
+  cli_report(err);
+  return WHIRL_EXIT_FAIL;
+}
+
+int cli_make_parent(const char *path) {
+  const char *slash = strrchr(path, '/');
+  if (!slash || slash == path) return WHIRL_EXIT_OK;
+  whirl_error err;
+  whirl_error_clear(&err);
+  char *dir = strndup(path, (size_t)(slash - path));
+  whirl_status s = dir ? whirl_mkdir_p(dir, &err) : WHIRL_ENOMEM;
+  free(dir);
+  return s ? cli_fail(s, &err) : WHIRL_EXIT_OK;
+}
+
+char *cli_with_suffix(const char *path, const char *suffix) {
+  const char *slash = strrchr(path, '/'), *dot = strrchr(path, '.');
+  if (!dot || (slash && dot < slash)) dot = path + strlen(path);
+  size_t n = strlen(path) + strlen(suffix) + 1;
+  char *s = malloc(n);
+  if (s) snprintf(s, n, "%.*s%s%s", (int)(dot - path), path, suffix, dot);
+  return s;
+}
+
+char *cli_join_path(const char *dir, const char *name) {
+  size_t n = strlen(dir) + strlen(name) + 2;
+  char *s = malloc(n);
+  if (s) snprintf(s, n, "%s/%s", dir, name);
+  return s;
+}
+
 int cli_emit(const char *path, const char *text) {
   if (!path || strcmp(path, "-") == 0) {
     fputs(text, stdout);
     fputc('\n', stdout);
     return fflush(stdout) == 0 ? WHIRL_EXIT_OK : WHIRL_EXIT_FAIL;
   }
+  if (cli_make_parent(path)) return WHIRL_EXIT_FAIL;
   whirl_error err;
   whirl_error_clear(&err);
-  const char *slash = strrchr(path, '/');
-  if (slash && slash != path) {
-    char *dir = strndup(path, (size_t)(slash - path));
-    whirl_status s = dir ? whirl_mkdir_p(dir, &err) : WHIRL_ENOMEM;
-    free(dir);
-    if (s) {
-      cli_report(&err);
-      return WHIRL_EXIT_FAIL;
-    }
-  }
   size_t len = strlen(text);
   char *withnl = malloc(len + 2);
   if (!withnl) return WHIRL_EXIT_FAIL;
@@ -170,4 +197,151 @@ int cli_emit(const char *path, const char *text) {
 
 int cli_show_progress(const cli_command *cmd, const cli_args *args) {
   return !cli_get(cmd, args, "quiet") && isatty(STDERR_FILENO);
+}
+
+/* ---- option values ---------------------------------------------------------- */
+
+long cli_parse_count(const char *text, long max) {
+  char *end = NULL;
+  errno = 0;
+  long v = strtol(text, &end, 10);
+  if (end == text || *end != '\0' || errno || v <= 0 || v > max) return 0;
+  return v;
+}
+
+int cli_parse_time(const char *text, double *sec) {
+  char *end = NULL;
+  errno = 0;
+  double v = strtod(text, &end);
+  if (end == text || errno || !isfinite(v)) return -1;
+  while (*end == ' ') end++;
+  double scale;
+  if (strcasecmp(end, "s") == 0) scale = 1.0;
+  else if (strcasecmp(end, "ms") == 0) scale = 1e-3;
+  else if (strcasecmp(end, "us") == 0) scale = 1e-6;
+  else if (strcasecmp(end, "min") == 0) scale = 60.0;
+  else return *end ? -1 : -2; /* -2: no unit */
+  *sec = v * scale;
+  return 0;
+}
+
+int cli_time_option(const cli_command *cmd, const cli_args *args, const char *name, double *sec) {
+  const char *v = cli_get(cmd, args, name);
+  if (!v) return 1;
+  int r = cli_parse_time(v, sec);
+  if (r == -2) {
+    fprintf(stderr, "whirl %s: --%s '%s': no unit (write e.g. %ss or %sms)\n", cmd->name, name, v, v, v);
+    return -1;
+  }
+  if (r || !(*sec > 0.0)) {
+    fprintf(stderr, "whirl %s: --%s: expected a positive time with unit (300s, 10ms), got '%s'\n", cmd->name, name,
+            v);
+    return -1;
+  }
+  return 0;
+}
+
+int cli_speeds_option(const cli_command *cmd, const cli_args *args, const char *name, double **speeds, size_t *n) {
+  const char *v = cli_get(cmd, args, name);
+  if (!v) return 1;
+  whirl_error err;
+  whirl_error_clear(&err);
+  if (whirl_parse_speed_range(v, speeds, n, &err) != WHIRL_OK) {
+    fprintf(stderr, "whirl %s: --%s: %s\n", cmd->name, name, err.message);
+    return -1;
+  }
+  return 0;
+}
+
+int cli_increasing(const double *v, size_t n) {
+  for (size_t k = 1; k < n; k++)
+    if (!(v[k] > v[k - 1])) return 0;
+  return 1;
+}
+
+int cli_operating_option(const cli_command *cmd, const cli_args *args, whirl_operating_range *op) {
+  const char *v = cli_get(cmd, args, "operating");
+  if (!v) return 1;
+  whirl_error err;
+  whirl_error_clear(&err);
+  if (whirl_parse_speed_interval(v, &op->min, &op->max, &err) != WHIRL_OK || !(op->min > 0.0)) {
+    fprintf(stderr, "whirl %s: --operating: %s\n", cmd->name, err.code ? err.message : "MIN must be > 0");
+    return -1;
+  }
+  return 0;
+}
+
+int cli_keyword(const cli_command *cmd, const cli_args *args, const char *name, const char *const *words,
+                int *choice) {
+  const char *v = cli_get(cmd, args, name);
+  if (!v) return WHIRL_EXIT_OK;
+  int n = 0;
+  for (; words[n]; n++)
+    if (strcmp(v, words[n]) == 0) {
+      *choice = n;
+      return WHIRL_EXIT_OK;
+    }
+  char list[256] = "";
+  size_t used = 0;
+  for (int i = 0; i < n && used < sizeof list; i++)
+    used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", i == 0 ? "" : i == n - 1 ? " or " : ", ",
+                             words[i]);
+  fprintf(stderr, "whirl %s: --%s: expected %s, got '%s'\n", cmd->name, name, list, v);
+  return WHIRL_EXIT_USAGE;
+}
+
+int cli_modal_method_option(const cli_command *cmd, const cli_args *args, whirl_modal_method *m) {
+  static const char *const names[] = {"auto", "dense", "sparse", NULL};
+  static const whirl_modal_method methods[] = {WHIRL_MODAL_AUTO, WHIRL_MODAL_DENSE, WHIRL_MODAL_SPARSE};
+  int k = -1;
+  if (cli_keyword(cmd, args, "method", names, &k)) return WHIRL_EXIT_USAGE;
+  if (k >= 0) *m = methods[k];
+  return WHIRL_EXIT_OK;
+}
+
+int cli_parse_probes(const cli_command *cmd, const char *text, const whirl_model *md, const char *where,
+                     size_t **out, size_t *n) {
+  size_t cap = 1;
+  for (const char *p = text; *p; p++) cap += *p == ',';
+  size_t *v = malloc(cap * sizeof *v), k = 0;
+  if (!v) return WHIRL_EXIT_FAIL;
+  const char *p = text;
+  for (;;) {
+    char *end = NULL;
+    errno = 0;
+    long id = strtol(p, &end, 10);
+    if (end == p || (*end != ',' && *end != '\0') || errno) {
+      fprintf(stderr, "whirl %s: --probe: expected node ids separated by commas, got '%s'\n", cmd->name, text);
+      free(v);
+      return WHIRL_EXIT_USAGE;
+    }
+    long idx = whirl_model_find_node(md, id);
+    if (idx < 0) {
+      fprintf(stderr, "whirl %s: --probe: %s has no node with id %ld\n", cmd->name, where, id);
+      free(v);
+      return WHIRL_EXIT_FAIL;
+    }
+    v[k++] = (size_t)idx;
+    if (*end == '\0') break;
+    p = end + 1;
+  }
+  *out = v;
+  *n = k;
+  return WHIRL_EXIT_OK;
+}
+
+int cli_unbalance_probes(const whirl_model *md, int all_if_none, size_t **out, size_t *n) {
+  size_t cap = md->n_unbalances ? md->n_unbalances : all_if_none ? md->n_nodes : 0, k = 0;
+  size_t *v = malloc((cap ? cap : 1) * sizeof *v);
+  if (!v) return WHIRL_EXIT_FAIL;
+  for (size_t u = 0; u < md->n_unbalances; u++) {
+    size_t j = 0;
+    while (j < k && v[j] != md->unbalances[u].node) j++;
+    if (j == k) v[k++] = md->unbalances[u].node;
+  }
+  if (md->n_unbalances == 0 && all_if_none)
+    for (size_t i = 0; i < md->n_nodes; i++) v[k++] = i;
+  *out = v;
+  *n = k;
+  return WHIRL_EXIT_OK;
 }

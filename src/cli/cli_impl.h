@@ -5,7 +5,9 @@
 #include <stdio.h>
 
 #include "whirl/error.h"
+#include "whirl/modal.h"
 #include "whirl/model.h"
+#include "whirl/response.h"
 #include "whirl/system.h"
 
 /* Exit codes: 0 success, 1 the analysis failed (bad model, singular system),
@@ -64,8 +66,54 @@ double cli_operating_speed(const whirl_model *model);
 /* Write `text` to `path` atomically (creating parent directories), or to
  * stdout when path is NULL or "-". */
 int cli_emit(const char *path, const char *text);
+/* Create the directory part of `path` (nothing for a bare file name);
+ * reports and returns WHIRL_EXIT_FAIL when it cannot. */
+int cli_make_parent(const char *path);
+/* Report a failed output step: err as it is, or "out of memory" when status
+ * `s` came without a message (a failed malloc).  Returns WHIRL_EXIT_FAIL. */
+int cli_fail(whirl_status s, whirl_error *err);
+/* "dir/name.svg" + "_polar" -> "dir/name_polar.svg"; "dir" + "a.csv" ->
+ * "dir/a.csv" (both malloc'd, NULL when out of memory). */
+char *cli_with_suffix(const char *path, const char *suffix);
+char *cli_join_path(const char *dir, const char *name);
 /* --quiet was not given and stderr is a terminal. */
 int cli_show_progress(const cli_command *cmd, const cli_args *args);
+
+/* ---- option values shared by several subcommands; a bad value is reported
+ * as "whirl CMD: --NAME: ..." on stderr ---- */
+/* Positive integer 1..max; 0 when `text` is not one. */
+long cli_parse_count(const char *text, long max);
+/* "300s", "250ms", "20us", "2min" (blanks before the unit allowed) ->
+ * seconds; -1 malformed, -2 a number without unit (refused like a bare speed). */
+int cli_parse_time(const char *text, double *sec);
+/* Option `name` as a positive time: 1 when absent, 0 when parsed, -1 when
+ * bad (reported). */
+int cli_time_option(const cli_command *cmd, const cli_args *args, const char *name, double *sec);
+/* Option `name` as a speed sweep (whirl_parse_speed_range) into *speeds
+ * (malloc'd) and *n: 1 when absent, 0 when parsed, -1 when bad (reported). */
+int cli_speeds_option(const cli_command *cmd, const cli_args *args, const char *name, double **speeds, size_t *n);
+/* Every speed above the one before. */
+int cli_increasing(const double *v, size_t n);
+/* --operating MIN:MAX (MIN > 0) into *op: 1 when absent, 0 when parsed,
+ * -1 when bad (reported). */
+int cli_operating_option(const cli_command *cmd, const cli_args *args, whirl_operating_range *op);
+/* Option `name` as one of `words` (NULL-terminated): its index in *choice,
+ * left as it is when the option is absent.  Otherwise "expected a, b or c,
+ * got 'V'" and WHIRL_EXIT_USAGE. */
+int cli_keyword(const cli_command *cmd, const cli_args *args, const char *name, const char *const *words,
+                int *choice);
+/* --method auto|dense|sparse of the eigensolver (modal, Campbell) into *m,
+ * unchanged when absent; WHIRL_EXIT_USAGE when bad (reported). */
+int cli_modal_method_option(const cli_command *cmd, const cli_args *args, whirl_modal_method *m);
+/* --probe: comma-separated node ids to FE node indexes (*out malloc'd).  A
+ * malformed list is WHIRL_EXIT_USAGE; an id the model lacks is reported as
+ * "WHERE has no node with id N" (`where`: the model file, or "the model")
+ * and WHIRL_EXIT_FAIL. */
+int cli_parse_probes(const cli_command *cmd, const char *text, const whirl_model *md, const char *where,
+                     size_t **out, size_t *n);
+/* The unbalance nodes, each once, in model order (*out malloc'd); a model
+ * without unbalances gives every node when `all_if_none`, else none. */
+int cli_unbalance_probes(const whirl_model *md, int all_if_none, size_t **out, size_t *n);
 
 extern const cli_command cli_cmd_modal, cli_cmd_static, cli_cmd_check;
 extern const cli_command cli_cmd_unbalance;

@@ -31,15 +31,6 @@ static const cli_option campbell_options[] = {
 
 #define MAX_ORDERS 16
 
-/* Positive integer option; 0 on error. */
-static long parse_count(const char *text) {
-  char *end = NULL;
-  errno = 0;
-  long v = strtol(text, &end, 10);
-  if (end == text || *end != '\0' || errno || v <= 0 || v > 10000) return 0;
-  return v;
-}
-
 /* "1,2,0.5" -> orders; 0 on success. */
 static int parse_orders(const char *text, double *orders, size_t *n) {
   *n = 0;
@@ -179,20 +170,14 @@ static int run_campbell(const cli_command *cmd, const cli_args *args) {
   int rc = WHIRL_EXIT_USAGE;
   const char *svg = cli_get(cmd, args, "svg"), *png = cli_get(cmd, args, "png");
 
-  if (!(v = cli_get(cmd, args, "speeds"))) {
-    fprintf(stderr, "whirl campbell: --speeds is required (e.g. --speeds 0:12000rpm:121)\n");
-    return WHIRL_EXIT_USAGE;
+  int r = cli_speeds_option(cmd, args, "speeds", &speeds, &n_speeds);
+  if (r > 0) fprintf(stderr, "whirl campbell: --speeds is required (e.g. --speeds 0:12000rpm:121)\n");
+  if (r) return WHIRL_EXIT_USAGE;
+  if (!cli_increasing(speeds, n_speeds)) {
+    fprintf(stderr, "whirl campbell: --speeds: the speeds must increase ('%s')\n", cli_get(cmd, args, "speeds"));
+    goto done_args;
   }
-  if (whirl_parse_speed_range(v, &speeds, &n_speeds, &err) != WHIRL_OK) {
-    fprintf(stderr, "whirl campbell: --speeds: %s\n", err.message);
-    return WHIRL_EXIT_USAGE;
-  }
-  for (size_t k = 1; k < n_speeds; k++)
-    if (!(speeds[k] > speeds[k - 1])) {
-      fprintf(stderr, "whirl campbell: --speeds: the speeds must increase ('%s')\n", v);
-      goto done_args;
-    }
-  if ((v = cli_get(cmd, args, "modes")) && !(o.n_modes = (size_t)parse_count(v))) {
+  if ((v = cli_get(cmd, args, "modes")) && !(o.n_modes = (size_t)cli_parse_count(v, 10000))) {
     fprintf(stderr, "whirl campbell: --modes: expected a positive integer, got '%s'\n", v);
     goto done_args;
   }
@@ -223,33 +208,18 @@ static int run_campbell(const cli_command *cmd, const cli_args *args) {
       goto done_args;
     }
   }
-  if ((v = cli_get(cmd, args, "color"))) {
-    if (strcmp(v, "whirl") == 0) po.color = WHIRL_CAMPBELL_COLOR_WHIRL;
-    else if (strcmp(v, "logdec") == 0) po.color = WHIRL_CAMPBELL_COLOR_LOGDEC;
-    else if (strcmp(v, "zeta") == 0) po.color = WHIRL_CAMPBELL_COLOR_ZETA;
-    else {
-      fprintf(stderr, "whirl campbell: --color: expected whirl, logdec or zeta, got '%s'\n", v);
-      goto done_args;
-    }
-  }
-  if ((v = cli_get(cmd, args, "method"))) {
-    if (strcmp(v, "auto") == 0) o.method = WHIRL_MODAL_AUTO;
-    else if (strcmp(v, "dense") == 0) o.method = WHIRL_MODAL_DENSE;
-    else if (strcmp(v, "sparse") == 0) o.method = WHIRL_MODAL_SPARSE;
-    else {
-      fprintf(stderr, "whirl campbell: --method: expected auto, dense or sparse, got '%s'\n", v);
-      goto done_args;
-    }
-  }
-  if ((v = cli_get(cmd, args, "solver"))) {
-    if (strcmp(v, "auto") == 0) o.solver = WHIRL_CAMPBELL_SOLVER_AUTO;
-    else if (strcmp(v, "full") == 0) o.solver = WHIRL_CAMPBELL_SOLVER_FULL;
-    else if (strcmp(v, "reduced") == 0) o.solver = WHIRL_CAMPBELL_SOLVER_REDUCED;
-    else {
-      fprintf(stderr, "whirl campbell: --solver: expected auto, full or reduced, got '%s'\n", v);
-      goto done_args;
-    }
-  }
+  static const char *const color_names[] = {"whirl", "logdec", "zeta", NULL};
+  static const whirl_campbell_color colors[] = {WHIRL_CAMPBELL_COLOR_WHIRL, WHIRL_CAMPBELL_COLOR_LOGDEC,
+                                                WHIRL_CAMPBELL_COLOR_ZETA};
+  static const char *const solver_names[] = {"auto", "full", "reduced", NULL};
+  static const whirl_campbell_solver solvers[] = {WHIRL_CAMPBELL_SOLVER_AUTO, WHIRL_CAMPBELL_SOLVER_FULL,
+                                                  WHIRL_CAMPBELL_SOLVER_REDUCED};
+  int color = -1, solver = -1;
+  if (cli_keyword(cmd, args, "color", color_names, &color) || cli_modal_method_option(cmd, args, &o.method) ||
+      cli_keyword(cmd, args, "solver", solver_names, &solver))
+    goto done_args;
+  if (color >= 0) po.color = colors[color];
+  if (solver >= 0) o.solver = solvers[solver];
   if ((svg && !has_ext(svg, ".svg")) || (png && !has_ext(png, ".png"))) {
     fprintf(stderr, "whirl campbell: --svg needs a FILE.svg and --png a FILE.png\n");
     goto done_args;

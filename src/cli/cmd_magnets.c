@@ -406,16 +406,6 @@ static void sweep_table(const sweep_curve *c, int n, const char *path, const cha
   }
 }
 
-/* "dir/name.svg" + "_z" -> "dir/name_z.svg" (malloc'd). */
-static char *with_suffix(const char *path, const char *suffix) {
-  const char *slash = strrchr(path, '/'), *dot = strrchr(path, '.');
-  if (!dot || (slash && dot < slash)) dot = path + strlen(path);
-  size_t n = strlen(path) + strlen(suffix) + 1;
-  char *s = malloc(n);
-  if (s) snprintf(s, n, "%.*s%s%s", (int)(dot - path), path, suffix, dot);
-  return s;
-}
-
 /* Three panels per axis: forces, stiffnesses, torque (and tilt stiffness). */
 static whirl_status sweep_plot(const sweep_curve *c, int n, char axis, const char *path, const char *about,
                                whirl_error *err) {
@@ -780,7 +770,7 @@ static int run_magnets(const cli_command *cmd, const cli_args *args) {
     if (svg) {
       for (int a = 0; a < n_ax; a++) {
         char sfx[4] = {'_', ax[a].axis, 0, 0};
-        char *file = n_ax == 1 ? strdup(svg) : with_suffix(svg, sfx);
+        char *file = n_ax == 1 ? strdup(svg) : cli_with_suffix(svg, sfx);
         whirl_status st = file ? sweep_plot(curves, n_curves, ax[a].axis, file, about, &err) : WHIRL_ENOMEM;
         free(file);
         if (st) goto fail;

@@ -1,5 +1,4 @@
 /* `whirl modal`: damped modes at one spin speed. */
-#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,15 +17,6 @@ static const cli_option modal_options[] = {
     {"out", 1, "write modal.json and shapes.json into directory DIR"},
     {"quiet", 0, "no progress output"},
     {NULL, 0, NULL}};
-
-/* Positive integer option; 0 on error. */
-static long parse_count(const char *text) {
-  char *end = NULL;
-  errno = 0;
-  long v = strtol(text, &end, 10);
-  if (end == text || *end != '\0' || errno || v <= 0 || v > 1000000) return 0;
-  return v;
-}
 
 /* Values that round to zero at the printed precision print as 0, not -0. */
 static double tidy(double v, double resolution) { return fabs(v) < 0.5 * resolution ? 0.0 : v; }
@@ -61,19 +51,11 @@ static int run_modal(const cli_command *cmd, const cli_args *args) {
     fprintf(stderr, "whirl modal: --speed: %s\n", err.message);
     return WHIRL_EXIT_USAGE;
   }
-  if ((v = cli_get(cmd, args, "modes")) && !(opts.n_modes = (size_t)parse_count(v))) {
+  if ((v = cli_get(cmd, args, "modes")) && !(opts.n_modes = (size_t)cli_parse_count(v, 1000000))) {
     fprintf(stderr, "whirl modal: --modes: expected a positive integer, got '%s'\n", v);
     return WHIRL_EXIT_USAGE;
   }
-  if ((v = cli_get(cmd, args, "method"))) {
-    if (strcmp(v, "auto") == 0) opts.method = WHIRL_MODAL_AUTO;
-    else if (strcmp(v, "dense") == 0) opts.method = WHIRL_MODAL_DENSE;
-    else if (strcmp(v, "sparse") == 0) opts.method = WHIRL_MODAL_SPARSE;
-    else {
-      fprintf(stderr, "whirl modal: --method: expected auto, dense or sparse, got '%s'\n", v);
-      return WHIRL_EXIT_USAGE;
-    }
-  }
+  if (cli_modal_method_option(cmd, args, &opts.method)) return WHIRL_EXIT_USAGE;
 
   whirl_model *model;
   whirl_system *sys;

@@ -4,7 +4,6 @@
  * (include/whirl/report.h), which never solves.  Sections that cannot be
  * computed (no unbalance, no speed range) are skipped with the reason shown
  * on the page. */
-#include <errno.h>
 #include <stdarg.h>
 #include <math.h>
 #include <stdlib.h>
@@ -62,26 +61,12 @@ static void end_line(progress_ctx *pc) {
   pc->printed = 0;
 }
 
-static long parse_count(const char *text) {
-  char *end = NULL;
-  errno = 0;
-  long v = strtol(text, &end, 10);
-  if (end == text || *end != '\0' || errno || v <= 0 || v > 10000) return 0;
-  return v;
-}
-
 /* n evenly spaced speeds over [a, b] (malloc'd). */
 static double *linspace(double a, double b, size_t n) {
   double *v = malloc(n * sizeof *v);
   if (!v) return NULL;
   for (size_t k = 0; k < n; k++) v[k] = n == 1 ? a : a + (b - a) * (double)k / (double)(n - 1);
   return v;
-}
-
-static int ascending(const double *v, size_t n) {
-  for (size_t k = 1; k < n; k++)
-    if (!(v[k] > v[k - 1])) return 0;
-  return 1;
 }
 
 /* Magnet bearing at the operating point q (full DOFs), as `whirl magnets` reports it. */
@@ -156,31 +141,22 @@ static int run_report(const cli_command *cmd, const cli_args *args) {
   const char *op_source = NULL;
 
   /* ---- options (all checked before any work) ---- */
-  if ((v = cli_get(cmd, args, "speeds"))) {
-    if (whirl_parse_speed_range(v, &cspeeds, &n_cspeeds, &err) != WHIRL_OK) {
-      fprintf(stderr, "whirl report: --speeds: %s\n", err.message);
-      goto done_args;
-    }
-    if (!ascending(cspeeds, n_cspeeds)) {
-      fprintf(stderr, "whirl report: --speeds: the speeds must increase ('%s')\n", v);
-      goto done_args;
-    }
+  int r = cli_speeds_option(cmd, args, "speeds", &cspeeds, &n_cspeeds);
+  if (r < 0) goto done_args;
+  if (r == 0 && !cli_increasing(cspeeds, n_cspeeds)) {
+    fprintf(stderr, "whirl report: --speeds: the speeds must increase ('%s')\n", cli_get(cmd, args, "speeds"));
+    goto done_args;
   }
-  if ((v = cli_get(cmd, args, "response-speeds"))) {
-    if (whirl_parse_speed_range(v, &rspeeds, &n_rspeeds, &err) != WHIRL_OK) {
-      fprintf(stderr, "whirl report: --response-speeds: %s\n", err.message);
-      goto done_args;
-    }
-    if (!ascending(rspeeds, n_rspeeds) || n_rspeeds < 3) {
-      fprintf(stderr, "whirl report: --response-speeds: at least 3 increasing speeds are needed ('%s')\n", v);
-      goto done_args;
-    }
+  r = cli_speeds_option(cmd, args, "response-speeds", &rspeeds, &n_rspeeds);
+  if (r < 0) goto done_args;
+  if (r == 0 && (!cli_increasing(rspeeds, n_rspeeds) || n_rspeeds < 3)) {
+    fprintf(stderr, "whirl report: --response-speeds: at least 3 increasing speeds are needed ('%s')\n",
+            cli_get(cmd, args, "response-speeds"));
+    goto done_args;
   }
-  if ((v = cli_get(cmd, args, "operating"))) {
-    if (whirl_parse_speed_interval(v, &op.min, &op.max, &err) != WHIRL_OK || !(op.min > 0.0)) {
-      fprintf(stderr, "whirl report: --operating: %s\n", err.code ? err.message : "MIN must be > 0");
-      goto done_args;
-    }
+  r = cli_operating_option(cmd, args, &op);
+  if (r < 0) goto done_args;
+  if (r == 0) {
     have_op = 1;
     op_source = "--operating";
   }
@@ -188,7 +164,7 @@ static int run_report(const cli_command *cmd, const cli_args *args) {
     fprintf(stderr, "whirl report: --speed: %s\n", err.message);
     goto done_args;
   }
-  if ((v = cli_get(cmd, args, "modes")) && !(n_modes = (size_t)parse_count(v))) {
+  if ((v = cli_get(cmd, args, "modes")) && !(n_modes = (size_t)cli_parse_count(v, 10000))) {
     fprintf(stderr, "whirl report: --modes: expected a positive integer, got '%s'\n", v);
     goto done_args;
   }
@@ -306,12 +282,7 @@ done_args:
     snprintf(resp_skip, sizeof resp_skip, "no speed range: give --speeds, --response-speeds or --operating, or an "
                                           "operating section in the model");
   } else {
-    if (!(probes = malloc(model->n_unbalances * sizeof *probes))) goto nomem;
-    for (size_t u = 0; u < model->n_unbalances; u++) {
-      size_t j = 0;
-      while (j < n_probes && probes[j] != model->unbalances[u].node) j++;
-      if (j == n_probes) probes[n_probes++] = model->unbalances[u].node;
-    }
+    if (cli_unbalance_probes(model, 0, &probes, &n_probes)) goto nomem;
     whirl_response_opts ro = {.speeds = rspeeds, .n_speeds = n_rspeeds, .probes = probes, .n_probes = n_probes,
                               .unbalances = model->unbalances, .n_unbalances = model->n_unbalances,
                               .method = WHIRL_RESPONSE_AUTO, .progress = response_progress, .progress_ctx = &pc};

@@ -20,7 +20,6 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 #include <unistd.h>
 
 #ifdef WHIRL_HAVE_MPI
@@ -64,21 +63,6 @@ static const cli_option sweep_options[] = {
     {NULL, 0, NULL}};
 
 /* ---- parsing ------------------------------------------------------------------- */
-
-static int parse_time(const char *text, double *sec) {
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(text, &end);
-  if (end == text || errno || !isfinite(v)) return -1;
-  double sc;
-  if (strcasecmp(end, "s") == 0) sc = 1.0;
-  else if (strcasecmp(end, "ms") == 0) sc = 1e-3;
-  else if (strcasecmp(end, "us") == 0) sc = 1e-6;
-  else if (strcasecmp(end, "min") == 0) sc = 60.0;
-  else return *end ? -1 : -2;
-  *sec = v * sc;
-  return 0;
-}
 
 static int parse_number(const char *text, double *v) {
   char *end = NULL;
@@ -236,13 +220,6 @@ static int on_point(size_t index, const whirl_sweep_point *pt, void *ctx) {
   return j->stop_after >= 0 && (long)j->written >= j->stop_after;
 }
 
-static char *join_path(const char *dir, const char *name) {
-  size_t n = strlen(dir) + strlen(name) + 2;
-  char *s = malloc(n);
-  if (s) snprintf(s, n, "%s/%s", dir, name);
-  return s;
-}
-
 /* Read one journal: header check, then complete lines into sw (done[] set).
  * Returns the byte length of the valid prefix in *valid_len. */
 static int read_journal(const char *path, uint64_t fp, whirl_sweep *sw, unsigned char *done, long *valid_len) {
@@ -329,7 +306,7 @@ static int read_journals(const char *dir, uint64_t fp, whirl_sweep *sw, unsigned
       names[b - 1] = t;
     }
   for (size_t k = 0; k < n && !rc; k++) {
-    char *p = join_path(dir, names[k]);
+    char *p = cli_join_path(dir, names[k]);
     long len = 0;
     rc = p ? read_journal(p, fp, sw, done, &len) : -1;
     if (!rc && strcmp(names[k], own) == 0) *own_len = len;
@@ -363,9 +340,9 @@ static int write_outputs(const char *dir, const whirl_sweep *sw) {
   whirl_error err;
   whirl_error_clear(&err);
   char *json = NULL;
-  char *pj = join_path(dir, "sweep.json"), *pc = join_path(dir, "sweep.csv");
-  char *p1 = join_path(dir, sw->kind == WHIRL_SWEEP_CHAOS ? "chaos.svg" : "bifurcation.svg");
-  char *p2 = join_path(dir, "amplitude.svg");
+  char *pj = cli_join_path(dir, "sweep.json"), *pc = cli_join_path(dir, "sweep.csv");
+  char *p1 = cli_join_path(dir, sw->kind == WHIRL_SWEEP_CHAOS ? "chaos.svg" : "bifurcation.svg");
+  char *p2 = cli_join_path(dir, "amplitude.svg");
   whirl_status s = (!pj || !pc || !p1 || !p2) ? whirl_error_set(&err, WHIRL_ENOMEM, NULL, 0, 0, "out of memory")
                                               : WHIRL_OK;
   if (!s) s = whirl_sweep_to_json(sw, &json, &err);
@@ -447,7 +424,7 @@ static int write_at(const char *dir, const char *text, const whirl_model *md, co
       whirl_plot_style st = {.color = whirl_plot_palette(0), .width = 0.6};
       if (!s) s = whirl_plot_line(p, 0, x, xd, m, &st);
       snprintf(name, sizeof name, "phase_%d.svg", n);
-      char *path = join_path(dir, name);
+      char *path = cli_join_path(dir, name);
       if (!s) s = whirl_plot_save(p, path, &err);
       free(path);
       whirl_plot_free(p);
@@ -457,7 +434,7 @@ static int write_at(const char *dir, const char *text, const whirl_model *md, co
       char tt[480], *path;
       snprintf(tt, sizeof tt, "Poincaré map, %s", title);
       snprintf(name, sizeof name, "poincare_%d.svg", n);
-      path = join_path(dir, name);
+      path = cli_join_path(dir, name);
       size_t ns = whirl_poincare_sample(tr, 0, (size_t)sw->samples_per_period, t1, NULL, 0);
       double *sec = malloc((ns ? 4 * ns : 1) * sizeof *sec);
       if (sec) whirl_poincare_sample(tr, 0, (size_t)sw->samples_per_period, t1, sec, ns);
@@ -481,7 +458,7 @@ static int write_at(const char *dir, const char *text, const whirl_model *md, co
         whirl_plot_style st = {.color = whirl_plot_palette(0)};
         if (!s) s = whirl_plot_line(p, 0, sp->freq, sp->amp, sp->n_freq, &st);
         snprintf(name, sizeof name, "spectrum_%d.svg", n);
-        char *path = join_path(dir, name);
+        char *path = cli_join_path(dir, name);
         if (!s) s = whirl_plot_save(p, path, &err);
         free(path);
         whirl_plot_free(p);
@@ -637,20 +614,17 @@ static int sweep_main(const cli_command *cmd, const cli_args *args, const mpi_in
   }
   if (parse_param("param", v, &o.p1)) return WHIRL_EXIT_USAGE;
   if ((v = cli_get(cmd, args, "param2")) && parse_param("param2", v, &o.p2)) return WHIRL_EXIT_USAGE;
-  if ((v = cli_get(cmd, args, "kind"))) {
-    if (strcmp(v, "bifurcation") == 0) o.kind = WHIRL_SWEEP_BIFURCATION;
-    else if (strcmp(v, "chaos") == 0) o.kind = WHIRL_SWEEP_CHAOS;
-    else {
-      fprintf(stderr, "whirl sweep: --kind: expected bifurcation or chaos, got '%s'\n", v);
-      return WHIRL_EXIT_USAGE;
-    }
-  }
+  static const char *const kind_names[] = {"bifurcation", "chaos", NULL};
+  static const whirl_sweep_kind kinds[] = {WHIRL_SWEEP_BIFURCATION, WHIRL_SWEEP_CHAOS};
+  int kind = -1;
+  if (cli_keyword(cmd, args, "kind", kind_names, &kind)) return WHIRL_EXIT_USAGE;
+  if (kind >= 0) o.kind = kinds[kind];
   o.discard = o.kind == WHIRL_SWEEP_CHAOS ? 2.0 / 3.0 : 0.5;
   if (!(v = cli_get(cmd, args, "t-end"))) {
     fprintf(stderr, "whirl sweep: --t-end is required (e.g. --t-end 200s)\n");
     return WHIRL_EXIT_USAGE;
   }
-  int r = parse_time(v, &o.t_end);
+  int r = cli_parse_time(v, &o.t_end);
   if (r || !(o.t_end > 0)) {
     fprintf(stderr, "whirl sweep: --t-end: expected a positive time with unit (200s, 500ms), got '%s'%s\n", v,
             r == -2 ? " (no unit)" : "");
@@ -773,7 +747,7 @@ static int sweep_main(const cli_command *cmd, const cli_args *args, const mpi_in
   }
   char jname[64];
   snprintf(jname, sizeof jname, "journal-%d.txt", mpi->rank);
-  jpath = join_path(out, jname);
+  jpath = cli_join_path(out, jname);
   long own_len = 0;
   rc = 0;
   if (resume) {
@@ -786,7 +760,7 @@ static int sweep_main(const cli_command *cmd, const cli_args *args, const mpi_in
     while (d && (e = readdir(d))) {
       size_t l = strlen(e->d_name);
       if (strncmp(e->d_name, "journal-", 8) == 0 && l > 12 && strcmp(e->d_name + l - 4, ".txt") == 0) {
-        char *p = join_path(out, e->d_name);
+        char *p = cli_join_path(out, e->d_name);
         if (p) unlink(p);
         free(p);
       }

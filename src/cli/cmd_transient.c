@@ -5,7 +5,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 #include <time.h>
 
 #include "cli/cli_impl.h"
@@ -111,38 +110,6 @@ static void report_table_fallbacks(const whirl_system *sys, const char *path) {
   }
 }
 
-/* "300s", "250ms", "20us" -> seconds; a bare number is refused like a bare speed. */
-static int parse_time(const char *text, double *sec) {
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(text, &end);
-  if (end == text || errno || !isfinite(v)) return -1;
-  while (*end == ' ') end++;
-  double scale;
-  if (strcasecmp(end, "s") == 0) scale = 1.0;
-  else if (strcasecmp(end, "ms") == 0) scale = 1e-3;
-  else if (strcasecmp(end, "us") == 0) scale = 1e-6;
-  else if (strcasecmp(end, "min") == 0) scale = 60.0;
-  else return *end ? -1 : -2; /* -2: no unit */
-  *sec = v * scale;
-  return 0;
-}
-
-static int time_option(const cli_command *cmd, const cli_args *args, const char *name, double *sec) {
-  const char *v = cli_get(cmd, args, name);
-  if (!v) return 1;
-  int r = parse_time(v, sec);
-  if (r == -2) {
-    fprintf(stderr, "whirl transient: --%s '%s': no unit (write e.g. %ss or %sms)\n", name, v, v, v);
-    return -1;
-  }
-  if (r || !(*sec > 0.0)) {
-    fprintf(stderr, "whirl transient: --%s: expected a positive time with unit (300s, 10ms), got '%s'\n", name, v);
-    return -1;
-  }
-  return 0;
-}
-
 /* A length or angle: a number in m / rad, or with mm, um, m, mrad, rad. */
 static int parse_length(const char *text, double *v) {
   char *end = NULL;
@@ -242,55 +209,6 @@ bad:
   fprintf(stderr, "whirl transient: --offset: expected NODE:DOF:VALUE[,...] with DOF x, y, z, tx, ty or tz, or "
                   "all:DOF:VALUE with DOF x, y or z (e.g. 1:x:5e-4), got '%s'\n", text);
   return WHIRL_EXIT_USAGE;
-}
-
-static int parse_probes(const char *text, const whirl_model *md, size_t **out, size_t *n) {
-  size_t cap = 1;
-  for (const char *p = text; *p; p++) cap += *p == ',';
-  size_t *v = malloc(cap * sizeof *v), k = 0;
-  if (!v) return WHIRL_EXIT_FAIL;
-  const char *p = text;
-  for (;;) {
-    char *end = NULL;
-    errno = 0;
-    long id = strtol(p, &end, 10);
-    if (end == p || (*end != ',' && *end != '\0') || errno) {
-      fprintf(stderr, "whirl transient: --probe: expected node ids separated by commas, got '%s'\n", text);
-      free(v);
-      return WHIRL_EXIT_USAGE;
-    }
-    long idx = whirl_model_find_node(md, id);
-    if (idx < 0) {
-      fprintf(stderr, "whirl transient: --probe: the model has no node with id %ld\n", id);
-      free(v);
-      return WHIRL_EXIT_FAIL;
-    }
-    v[k++] = (size_t)idx;
-    if (*end == '\0') break;
-    p = end + 1;
-  }
-  *out = v;
-  *n = k;
-  return WHIRL_EXIT_OK;
-}
-
-/* The unbalance nodes once each, else every model node. */
-static int default_probes(const whirl_model *md, size_t **out, size_t *n) {
-  size_t cap = md->n_unbalances ? md->n_unbalances : md->n_nodes, k = 0;
-  size_t *v = malloc((cap ? cap : 1) * sizeof *v);
-  if (!v) return WHIRL_EXIT_FAIL;
-  if (md->n_unbalances) {
-    for (size_t u = 0; u < md->n_unbalances; u++) {
-      size_t j = 0;
-      while (j < k && v[j] != md->unbalances[u].node) j++;
-      if (j == k) v[k++] = md->unbalances[u].node;
-    }
-  } else {
-    for (size_t i = 0; i < md->n_nodes; i++) v[k++] = i;
-  }
-  *out = v;
-  *n = k;
-  return WHIRL_EXIT_OK;
 }
 
 /* Torque table file: lines "x, T" (comma or blanks), '#' comments, a
@@ -437,22 +355,6 @@ static void progress(double t, double t0, double t_end, void *ctx) {
 
 /* ---- outputs -------------------------------------------------------------------------- */
 
-static char *join_path(const char *dir, const char *name) {
-  size_t n = strlen(dir) + strlen(name) + 2;
-  char *s = malloc(n);
-  if (s) snprintf(s, n, "%s/%s", dir, name);
-  return s;
-}
-
-static char *with_suffix(const char *path, const char *suffix) {
-  const char *slash = strrchr(path, '/'), *dot = strrchr(path, '.');
-  if (!dot || (slash && dot < slash)) dot = path + strlen(path);
-  size_t n = strlen(path) + strlen(suffix) + 1;
-  char *s = malloc(n);
-  if (s) snprintf(s, n, "%.*s%s%s", (int)(dot - path), path, suffix, dot);
-  return s;
-}
-
 /* Spectrogram of probe 0's x vibration: segments of 2^k samples, about
  * n/64 long (at least 64), half overlapping; NULL when the run is too short. */
 static whirl_status make_spectrogram(const whirl_trajectory *tr, double dt, whirl_spectrogram **sg, whirl_error *err) {
@@ -479,19 +381,8 @@ static int write_plots(const whirl_trajectory *tr, const whirl_spectrogram *sg, 
   } plots[] = {{"", whirl_trajectory_plot_envelope},
                {"_orbit", whirl_trajectory_plot_orbit},
                {"_speed", whirl_trajectory_plot_speed}};
+  if (cli_make_parent(path)) return WHIRL_EXIT_FAIL;
   whirl_error err;
-  whirl_error_clear(&err);
-  const char *slash = strrchr(path, '/');
-  if (slash && slash != path) { /* create the plots' directory */
-    char *dir = strndup(path, (size_t)(slash - path));
-    whirl_status s = dir ? whirl_mkdir_p(dir, &err) : WHIRL_ENOMEM;
-    free(dir);
-    if (s) {
-      if (!err.code) whirl_error_set(&err, s, NULL, 0, 0, "out of memory");
-      cli_report(&err);
-      return WHIRL_EXIT_FAIL;
-    }
-  }
   /* spectrogram up to 2.5 times the highest spin frequency (1X and its
    * second harmonic; the whole band when the rotor does not spin) */
   double wmax = 0.0;
@@ -502,17 +393,13 @@ static int write_plots(const whirl_trajectory *tr, const whirl_spectrogram *sg, 
     int spectro = i >= n_line, by_speed = i == n_line + 1;
     if (spectro && !sg) break;
     if (by_speed && !(wmax > 0.0)) break; /* no waterfall without a spin */
-    char *p = with_suffix(path, !spectro ? plots[i].suffix : by_speed ? "_waterfall" : "_spectrogram");
+    char *p = cli_with_suffix(path, !spectro ? plots[i].suffix : by_speed ? "_waterfall" : "_spectrogram");
     whirl_error_clear(&err);
     whirl_status s = !p ? WHIRL_ENOMEM
                      : spectro ? whirl_spectrogram_plot(sg, by_speed, fmax, 1e6, "µm", p, &err)
                                : plots[i].fn(tr, p, &err);
     free(p);
-    if (s) {
-      if (!err.code) whirl_error_set(&err, s, NULL, 0, 0, "out of memory");
-      cli_report(&err);
-      return WHIRL_EXIT_FAIL;
-    }
+    if (s) return cli_fail(s, &err);
   }
   return WHIRL_EXIT_OK;
 }
@@ -525,8 +412,8 @@ static int write_outputs(const char *dir, int mat, const whirl_trajectory *tr, c
     cli_report(&err);
     return WHIRL_EXIT_FAIL;
   }
-  char *json = NULL, *csv = join_path(dir, "transient.csv"), *js = join_path(dir, "summary.json");
-  char *sgp = join_path(dir, "spectrogram.csv"), *matp = join_path(dir, "transient.mat");
+  char *json = NULL, *csv = cli_join_path(dir, "transient.csv"), *js = cli_join_path(dir, "summary.json");
+  char *sgp = cli_join_path(dir, "spectrogram.csv"), *matp = cli_join_path(dir, "transient.mat");
   whirl_status s = !csv || !js || !sgp || !matp ? WHIRL_ENOMEM : WHIRL_OK;
   if (!s) s = whirl_trajectory_write_csv(tr, csv, &err);
   if (!s && mat) s = whirl_trajectory_write_mat(tr, matp, &err);
@@ -538,12 +425,7 @@ static int write_outputs(const char *dir, int mat, const whirl_trajectory *tr, c
   free(js);
   free(sgp);
   free(matp);
-  if (s) {
-    if (!err.code) whirl_error_set(&err, s, NULL, 0, 0, "out of memory");
-    cli_report(&err);
-    return WHIRL_EXIT_FAIL;
-  }
-  return WHIRL_EXIT_OK;
+  return s ? cli_fail(s, &err) : WHIRL_EXIT_OK;
 }
 
 static void print_summary(const char *path, const whirl_trajectory *tr, double t_from, double wall) {
@@ -579,11 +461,11 @@ static int run_transient(const cli_command *cmd, const cli_args *args) {
   whirl_error err;
   whirl_error_clear(&err);
   whirl_transient_opts o = whirl_transient_opts_default();
-  int r = time_option(cmd, args, "t-end", &o.t_end);
+  int r = cli_time_option(cmd, args, "t-end", &o.t_end);
   if (r > 0) fprintf(stderr, "whirl transient: --t-end is required (e.g. --t-end 300s)\n");
   if (r) return WHIRL_EXIT_USAGE;
   o.dt_out = fmin(1e-3, o.t_end / 1000);
-  if (time_option(cmd, args, "dt-out", &o.dt_out) < 0) return WHIRL_EXIT_USAGE;
+  if (cli_time_option(cmd, args, "dt-out", &o.dt_out) < 0) return WHIRL_EXIT_USAGE;
   if ((v = cli_get(cmd, args, "speed0")) && whirl_parse_speed(v, &o.speed0, &err) != WHIRL_OK) {
     fprintf(stderr, "whirl transient: --speed0: %s\n", err.message);
     return WHIRL_EXIT_USAGE;
@@ -592,15 +474,11 @@ static int run_transient(const cli_command *cmd, const cli_args *args) {
   const double cli_speed0 = o.speed0;
   if (cli_get(cmd, args, "constant-speed")) o.spin = WHIRL_SPIN_PRESCRIBED;
   o.linearize = cli_get(cmd, args, "linear") != NULL;
-  if ((v = cli_get(cmd, args, "method"))) {
-    if (strcmp(v, "auto") == 0) o.ls = WHIRL_TRANSIENT_LS_AUTO;
-    else if (strcmp(v, "dense") == 0) o.ls = WHIRL_TRANSIENT_LS_DENSE;
-    else if (strcmp(v, "klu") == 0) o.ls = WHIRL_TRANSIENT_LS_KLU;
-    else {
-      fprintf(stderr, "whirl transient: --method: expected auto, dense or klu, got '%s'\n", v);
-      return WHIRL_EXIT_USAGE;
-    }
-  }
+  static const char *const ls_names[] = {"auto", "dense", "klu", NULL};
+  static const whirl_transient_ls solvers[] = {WHIRL_TRANSIENT_LS_AUTO, WHIRL_TRANSIENT_LS_DENSE, WHIRL_TRANSIENT_LS_KLU};
+  int ls = -1;
+  if (cli_keyword(cmd, args, "method", ls_names, &ls)) return WHIRL_EXIT_USAGE;
+  if (ls >= 0) o.ls = solvers[ls];
   if ((v = cli_get(cmd, args, "rtol"))) {
     char *end = NULL;
     o.rtol = strtod(v, &end);
@@ -619,7 +497,7 @@ static int run_transient(const cli_command *cmd, const cli_args *args) {
     o.max_order = (int)k;
   }
   if ((v = cli_get(cmd, args, "rayleigh-beta"))) {
-    int r2 = parse_time(v, &o.rayleigh_beta);
+    int r2 = cli_parse_time(v, &o.rayleigh_beta);
     if (r2 || !(o.rayleigh_beta >= 0.0)) {
       fprintf(stderr, "whirl transient: --rayleigh-beta: expected a time with unit (1us, 0.5ms), got '%s'\n", v);
       return WHIRL_EXIT_USAGE;
@@ -662,8 +540,8 @@ static int run_transient(const cli_command *cmd, const cli_args *args) {
   }
   if (have_speed0) o.speed0 = cli_speed0;
   if ((v = cli_get(cmd, args, "offset")) && (rc = parse_offsets(v, model, sys, o.speed0, off))) goto done;
-  rc = (v = cli_get(cmd, args, "probe")) ? parse_probes(v, model, &probes, &n_probes)
-                                         : default_probes(model, &probes, &n_probes);
+  rc = (v = cli_get(cmd, args, "probe")) ? cli_parse_probes(cmd, v, model, "the model", &probes, &n_probes)
+                                         : cli_unbalance_probes(model, 1, &probes, &n_probes);
   if (rc) goto done;
   o.q_offset = off;
   o.probes = probes;

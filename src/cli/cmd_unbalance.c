@@ -1,6 +1,5 @@
 /* `whirl unbalance`: steady-state unbalance response over a speed sweep,
  * peaks with API 684 checks, deflected shape and internal loads. */
-#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,85 +34,11 @@ static void progress(size_t done, size_t total, void *ctx) {
   if (done == total) fputc('\n', stderr);
 }
 
-/* Comma-separated node ids to FE node indexes; on a bad id prints the
- * message and returns WHIRL_EXIT_FAIL (the model has no such node). */
-static int parse_probes(const char *text, const whirl_model *md, const char *path, size_t **out, size_t *n) {
-  size_t cap = 1;
-  for (const char *p = text; *p; p++) cap += *p == ',';
-  size_t *v = malloc(cap * sizeof *v);
-  if (!v) return WHIRL_EXIT_FAIL;
-  size_t k = 0;
-  const char *p = text;
-  for (;;) {
-    char *end = NULL;
-    errno = 0;
-    long id = strtol(p, &end, 10);
-    if (end == p || (*end != ',' && *end != '\0') || errno) {
-      fprintf(stderr, "whirl unbalance: --probe: expected node ids separated by commas, got '%s'\n", text);
-      free(v);
-      return WHIRL_EXIT_USAGE;
-    }
-    long idx = whirl_model_find_node(md, id);
-    if (idx < 0) {
-      fprintf(stderr, "whirl unbalance: --probe: %s has no node with id %ld\n", path, id);
-      free(v);
-      return WHIRL_EXIT_FAIL;
-    }
-    v[k++] = (size_t)idx;
-    if (*end == '\0') break;
-    p = end + 1;
-  }
-  *out = v;
-  *n = k;
-  return WHIRL_EXIT_OK;
-}
-
-/* The unbalance nodes, each once, in model order. */
-static int default_probes(const whirl_model *md, size_t **out, size_t *n) {
-  size_t *v = malloc((md->n_unbalances ? md->n_unbalances : 1) * sizeof *v), k = 0;
-  if (!v) return WHIRL_EXIT_FAIL;
-  for (size_t u = 0; u < md->n_unbalances; u++) {
-    size_t j = 0;
-    while (j < k && v[j] != md->unbalances[u].node) j++;
-    if (j == k) v[k++] = md->unbalances[u].node;
-  }
-  *out = v;
-  *n = k;
-  return WHIRL_EXIT_OK;
-}
-
-/* "dir/name.svg" + "_polar" -> "dir/name_polar.svg" (malloc'd). */
-static char *with_suffix(const char *path, const char *suffix) {
-  const char *slash = strrchr(path, '/'), *dot = strrchr(path, '.');
-  if (!dot || (slash && dot < slash)) dot = path + strlen(path);
-  size_t n = strlen(path) + strlen(suffix) + 1;
-  char *s = malloc(n);
-  if (s) snprintf(s, n, "%.*s%s%s", (int)(dot - path), path, suffix, dot);
-  return s;
-}
-
 typedef whirl_status (*plot_fn)(const whirl_response_report *, const char *, whirl_error *);
-
-/* Create the directory part of path (like cli_emit does for text outputs). */
-static int make_parent(const char *path) {
-  const char *slash = strrchr(path, '/');
-  if (!slash || slash == path) return WHIRL_EXIT_OK;
-  whirl_error err;
-  whirl_error_clear(&err);
-  char *dir = strndup(path, (size_t)(slash - path));
-  whirl_status s = dir ? whirl_mkdir_p(dir, &err) : WHIRL_ENOMEM;
-  free(dir);
-  if (s) {
-    if (!err.code) whirl_error_set(&err, s, NULL, 0, 0, "out of memory");
-    cli_report(&err);
-    return WHIRL_EXIT_FAIL;
-  }
-  return WHIRL_EXIT_OK;
-}
 
 /* All plots of one format: the Bode plot at `path`, the others next to it. */
 static int write_plots(const whirl_response_report *rep, const char *path) {
-  if (make_parent(path)) return WHIRL_EXIT_FAIL;
+  if (cli_make_parent(path)) return WHIRL_EXIT_FAIL;
   static const struct {
     const char *suffix;
     plot_fn fn;
@@ -124,16 +49,12 @@ static int write_plots(const whirl_response_report *rep, const char *path) {
                {"_shape", whirl_response_plot_shape, 1}};
   for (size_t i = 0; i < sizeof plots / sizeof plots[0]; i++) {
     if (plots[i].needs_shape && (!rep->shape_q || !rep->loads || rep->loads->n_stations == 0)) continue;
-    char *p = with_suffix(path, plots[i].suffix);
+    char *p = cli_with_suffix(path, plots[i].suffix);
     whirl_error err;
     whirl_error_clear(&err);
     whirl_status s = p ? plots[i].fn(rep, p, &err) : WHIRL_ENOMEM;
     free(p);
-    if (s) {
-      if (!err.code) whirl_error_set(&err, s, NULL, 0, 0, "out of memory");
-      cli_report(&err);
-      return WHIRL_EXIT_FAIL;
-    }
+    if (s) return cli_fail(s, &err);
   }
   return WHIRL_EXIT_OK;
 }
@@ -204,49 +125,31 @@ static int run_unbalance(const cli_command *cmd, const cli_args *args) {
   int have_op = 0;
   whirl_response_report rep = {.amplitude = WHIRL_AMP_0PK};
   whirl_response_method method = WHIRL_RESPONSE_AUTO;
-  if (!(v = cli_get(cmd, args, "speeds"))) {
-    fprintf(stderr, "whirl unbalance: --speeds is required (e.g. --speeds 0:12000rpm:501)\n");
-    return WHIRL_EXIT_USAGE;
-  }
-  if (whirl_parse_speed_range(v, &speeds, &n_speeds, &err) != WHIRL_OK) {
-    fprintf(stderr, "whirl unbalance: --speeds: %s\n", err.message);
-    return WHIRL_EXIT_USAGE;
-  }
-  int rc = WHIRL_EXIT_USAGE;
-  if ((v = cli_get(cmd, args, "operating"))) {
-    if (whirl_parse_speed_interval(v, &op.min, &op.max, &err) != WHIRL_OK || !(op.min > 0.0)) {
-      fprintf(stderr, "whirl unbalance: --operating: %s\n", err.code ? err.message : "MIN must be > 0");
-      goto done_args;
-    }
-    have_op = 1;
-  }
+  int rc = cli_speeds_option(cmd, args, "speeds", &speeds, &n_speeds);
+  if (rc > 0) fprintf(stderr, "whirl unbalance: --speeds is required (e.g. --speeds 0:12000rpm:501)\n");
+  if (rc) return WHIRL_EXIT_USAGE;
+  rc = WHIRL_EXIT_USAGE;
+  int r = cli_operating_option(cmd, args, &op);
+  if (r < 0) goto done_args;
+  have_op = r == 0;
   if ((v = cli_get(cmd, args, "shape-at")) && whirl_parse_speed(v, &shape_speed, &err) != WHIRL_OK) {
     fprintf(stderr, "whirl unbalance: --shape-at: %s\n", err.message);
     goto done_args;
   }
-  if ((v = cli_get(cmd, args, "amplitude"))) {
-    if (strcmp(v, "0-pk") == 0) rep.amplitude = WHIRL_AMP_0PK;
-    else if (strcmp(v, "pk-pk") == 0) rep.amplitude = WHIRL_AMP_PKPK;
-    else {
-      fprintf(stderr, "whirl unbalance: --amplitude: expected 0-pk or pk-pk, got '%s'\n", v);
-      goto done_args;
-    }
-  }
-  if ((v = cli_get(cmd, args, "method"))) {
-    if (strcmp(v, "auto") == 0) method = WHIRL_RESPONSE_AUTO;
-    else if (strcmp(v, "dense") == 0) method = WHIRL_RESPONSE_DENSE;
-    else if (strcmp(v, "sparse") == 0) method = WHIRL_RESPONSE_SPARSE;
-    else {
-      fprintf(stderr, "whirl unbalance: --method: expected auto, dense or sparse, got '%s'\n", v);
-      goto done_args;
-    }
-  }
+  static const char *const amp_names[] = {"0-pk", "pk-pk", NULL};
+  static const char *const method_names[] = {"auto", "dense", "sparse", NULL};
+  static const whirl_amplitude_kind amps[] = {WHIRL_AMP_0PK, WHIRL_AMP_PKPK};
+  static const whirl_response_method methods[] = {WHIRL_RESPONSE_AUTO, WHIRL_RESPONSE_DENSE, WHIRL_RESPONSE_SPARSE};
+  int amp = 0, meth = 0;
+  if (cli_keyword(cmd, args, "amplitude", amp_names, &amp) || cli_keyword(cmd, args, "method", method_names, &meth))
+    goto done_args;
+  rep.amplitude = amps[amp];
+  method = methods[meth];
   /* the peak analysis needs ascending speeds */
-  for (size_t k = 1; k < n_speeds; k++)
-    if (!(speeds[k] > speeds[k - 1])) {
-      fprintf(stderr, "whirl unbalance: --speeds: the speeds must increase\n");
-      goto done_args;
-    }
+  if (!cli_increasing(speeds, n_speeds)) {
+    fprintf(stderr, "whirl unbalance: --speeds: the speeds must increase\n");
+    goto done_args;
+  }
   rc = WHIRL_EXIT_OK;
 done_args:
   if (rc) {
@@ -278,8 +181,8 @@ done_args:
     rc = WHIRL_EXIT_FAIL;
     goto done;
   }
-  rc = (v = cli_get(cmd, args, "probe")) ? parse_probes(v, model, path, &probes, &n_probes)
-                                         : default_probes(model, &probes, &n_probes);
+  rc = (v = cli_get(cmd, args, "probe")) ? cli_parse_probes(cmd, v, model, path, &probes, &n_probes)
+                                         : cli_unbalance_probes(model, 0, &probes, &n_probes);
   if (rc) goto done;
   progress_ctx pc = {cli_show_progress(cmd, args) && n_speeds >= 50};
   whirl_response_opts o = {.speeds = speeds, .n_speeds = n_speeds, .probes = probes, .n_probes = n_probes,
