@@ -13,9 +13,11 @@
  * first-order error estimate ‖P(λ)u‖ / |uᴴP'(λ)u| on the full matrices and
  * adds a full solve where it is too large (enrichment).
  *
- * Cost of adding k vectors to a basis of r: k sparse products with each of
- * M, C, G, K and O(n r k) for the Gram-Schmidt and the new rows and columns
- * of the projections (A V is kept, so old entries are never recomputed). */
+ * Cost of adding k vectors to a basis of r: a few sparse products per
+ * vector with M, C, G, K, and O(n r k) in BLAS 3 for the block Gram-Schmidt
+ * against the old basis and the new rows and columns of the projections
+ * (A V is kept, so old entries are never recomputed); within the block the
+ * vectors are taken one by one (O(n k²)). */
 #include "solve/campbell_impl.h"
 
 #include <cblas.h>
@@ -78,7 +80,9 @@ static const whirl_csc *rb_mat(const whirl_system *sys, int a) {
   }
 }
 
-/* Append v (n, overwritten) when it adds a direction; w: n scratch.
+/* Append v (n, overwritten; already M-orthogonal to the columns before
+ * `from`) when it adds a direction; n0 = vᵀ M v and k0 = ‖K v‖ before any
+ * orthogonalisation; w: n scratch.  The projections follow in rb_project.
  *
  * Novelty is judged in two norms.  The M-norm alone is not enough for a
  * model with light, stiff parts (a light shaft between bearings): an
@@ -93,23 +97,19 @@ static const whirl_csc *rb_mat(const whirl_system *sys, int a) {
  * the repetition under heavy cancellation), so Vᵀ M V = I up to the loss of
  * orthogonality of a K-only direction; the projections are computed, never
  * assumed. */
-static whirl_status rb_append(campbell_rb *rb, const whirl_system *sys, double *v, double *w) {
+static whirl_status rb_append(campbell_rb *rb, const whirl_system *sys, double *v, double *w, size_t from,
+                              double n0, double k0) {
   size_t n = rb->n, r = rb->r;
-  whirl_status s = rb_grow(rb, r + 1);
-  if (s) return s;
-  const double *MV = rb->AV; /* block 0 = M V */
-  whirl_csc_gemv(&sys->M, 1.0, v, 0.0, w);
-  double n0 = cblas_ddot((int)n, v, 1, w, 1);
   if (!(n0 > 0.0) || !isfinite(n0)) return WHIRL_OK; /* no mass: not a direction of the pencil */
-  whirl_csc_gemv(&sys->K, 1.0, v, 0.0, w);
-  double k0 = cblas_dnrm2((int)n, w, 1);
   double c[1024], *cv = r + 1 <= 1024 ? c : malloc((r + 1) * sizeof *cv);
   if (!cv) return WHIRL_ENOMEM;
-  double n1 = n0;
-  for (int pass = 0; pass < 4 && r > 0; pass++) {
-    /* c = (M V)ᵀ v, v -= V c: M-orthogonal to V */
-    cblas_dgemv(CblasColMajor, CblasTrans, (int)n, (int)r, 1.0, MV, (int)n, v, 1, 0.0, cv, 1);
-    cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)r, -1.0, rb->V, (int)n, cv, 1, 1.0, v, 1);
+  whirl_csc_gemv(&sys->M, 1.0, v, 0.0, w);
+  double n1 = cblas_ddot((int)n, v, 1, w, 1);
+  size_t nb = r - from; /* columns of this block already kept */
+  for (int pass = 0; pass < 4 && nb > 0; pass++) {
+    /* c = (M V)ᵀ v, v -= V c over the block's columns: M-orthogonal to them */
+    cblas_dgemv(CblasColMajor, CblasTrans, (int)n, (int)nb, 1.0, rb->AV + from * n, (int)n, v, 1, 0.0, cv, 1);
+    cblas_dgemv(CblasColMajor, CblasNoTrans, (int)n, (int)nb, -1.0, rb->V + from * n, (int)n, cv, 1, 1.0, v, 1);
     whirl_csc_gemv(&sys->M, 1.0, v, 0.0, w);
     double nn = cblas_ddot((int)n, v, 1, w, 1);
     int again = nn < 0.25 * n1;
@@ -117,6 +117,8 @@ static whirl_status rb_append(campbell_rb *rb, const whirl_system *sys, double *
     if (pass >= 1 && !again) break;
   }
   if (cv != c) free(cv);
+  double *Mv = rb->AV + r * n; /* M v (in w) kept as the new column of M V */
+  memcpy(Mv, w, n * sizeof *Mv);
   whirl_csc_gemv(&sys->K, 1.0, v, 0.0, w);
   double k1 = cblas_dnrm2((int)n, w, 1);
   int new_m = n1 > CAMPBELL_RB_DROP * CAMPBELL_RB_DROP * n0;
@@ -124,21 +126,30 @@ static whirl_status rb_append(campbell_rb *rb, const whirl_system *sys, double *
   if (!(n1 > 0.0) || !(new_m || new_k)) return WHIRL_OK;
   double sc = 1.0 / sqrt(n1);
   double *vn = rb->V + r * n;
-  for (size_t i = 0; i < n; i++) vn[i] = sc * v[i];
-  /* A v_new for the four matrices, then the new column and row of each Ar */
-  size_t cap = rb->cap;
-  for (int a = 0; a < 4; a++) {
-    double *AVa = rb->AV + (size_t)a * n * cap, *Ara = rb->Ar + (size_t)a * cap * cap;
-    whirl_csc_gemv(rb_mat(sys, a), 1.0, vn, 0.0, AVa + r * n);
-    /* column r: Vᵀ (A v_new) over rows 0..r; row r: v_newᵀ (A V) over columns 0..r-1 */
-    cblas_dgemv(CblasColMajor, CblasTrans, (int)n, (int)(r + 1), 1.0, rb->V, (int)n, AVa + r * n, 1, 0.0,
-                Ara + r * cap, 1);
-    if (r > 0)
-      cblas_dgemv(CblasColMajor, CblasTrans, (int)n, (int)r, 1.0, AVa, (int)n, vn, 1, 0.0, w, 1);
-    for (size_t j = 0; j < r; j++) Ara[j * cap + r] = w[j];
+  for (size_t i = 0; i < n; i++) {
+    vn[i] = sc * v[i];
+    Mv[i] *= sc;
   }
   rb->r = r + 1;
   return WHIRL_OK;
+}
+
+/* Projections for the columns r0.. added since: A V for C, G, K (M V is
+ * kept by rb_append), then the new column block Vᵀ (A V_new) and row block
+ * V_newᵀ (A V_old) of each Ar (BLAS 3). */
+static void rb_project(campbell_rb *rb, const whirl_system *sys, size_t r0) {
+  size_t n = rb->n, r = rb->r, cap = rb->cap, k = r - r0;
+  if (k == 0) return;
+  for (int a = 0; a < 4; a++) {
+    double *AVa = rb->AV + (size_t)a * n * cap, *Ara = rb->Ar + (size_t)a * cap * cap;
+    if (a > 0)
+      for (size_t j = r0; j < r; j++) whirl_csc_gemv(rb_mat(sys, a), 1.0, rb->V + j * n, 0.0, AVa + j * n);
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)r, (int)k, (int)n, 1.0, rb->V, (int)n,
+                AVa + r0 * n, (int)n, 0.0, Ara + r0 * cap, (int)cap);
+    if (r0 > 0)
+      cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)k, (int)r0, (int)n, 1.0, rb->V + r0 * n, (int)n,
+                  AVa, (int)n, 0.0, Ara + r0, (int)cap);
+  }
 }
 
 whirl_status campbell_rb_add(campbell_rb *rb, const whirl_system *sys, const whirl_modes *m) {
@@ -151,20 +162,45 @@ whirl_status campbell_rb_add(campbell_rb *rb, const whirl_system *sys, const whi
     rb->mval = sys->M.val;
   }
   if (rb->n != n) return WHIRL_EINVAL;
-  double *v = malloc(2 * n * sizeof *v);
-  if (!v) return WHIRL_ENOMEM;
-  whirl_status s = WHIRL_OK;
-  for (size_t k = 0; !s && k < m->n_modes; k++) {
-    const double complex *u = m->shape + k * m->n_full;
-    for (int part = 0; !s && part < 2; part++) {
-      for (size_t i = 0; i < n; i++) {
-        double complex z = u[sys->full_of_live[i]];
-        v[i] = part ? cimag(z) : creal(z);
-      }
-      s = rb_append(rb, sys, v, v + n);
+  size_t k = 2 * m->n_modes, r0 = rb->r;
+  whirl_status s = rb_grow(rb, r0 + k);
+  if (s) return s;
+  double *B = malloc((k ? k : 1) * n * sizeof *B), *w = malloc(n * sizeof *w);
+  double *n0 = malloc((k ? k : 1) * 2 * sizeof *n0), *C = malloc((r0 ? r0 : 1) * (k ? k : 1) * sizeof *C);
+  if (!B || !w || !n0 || !C) {
+    s = WHIRL_ENOMEM;
+    goto done;
+  }
+  double *k0 = n0 + k;
+  for (size_t j = 0; j < m->n_modes; j++) {
+    const double complex *u = m->shape + j * m->n_full;
+    for (size_t i = 0; i < n; i++) {
+      double complex z = u[sys->full_of_live[i]];
+      B[2 * j * n + i] = creal(z);
+      B[(2 * j + 1) * n + i] = cimag(z);
     }
   }
-  free(v);
+  for (size_t j = 0; j < k; j++) { /* sizes before orthogonalisation, for the novelty test */
+    whirl_csc_gemv(&sys->M, 1.0, B + j * n, 0.0, w);
+    n0[j] = cblas_ddot((int)n, B + j * n, 1, w, 1);
+    whirl_csc_gemv(&sys->K, 1.0, B + j * n, 0.0, w);
+    k0[j] = cblas_dnrm2((int)n, w, 1);
+  }
+  /* block classical Gram-Schmidt against the old basis, twice (BLAS 3) */
+  for (int pass = 0; pass < 2 && r0 > 0 && k > 0; pass++) {
+    cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)r0, (int)k, (int)n, 1.0, rb->AV, (int)n, B, (int)n,
+                0.0, C, (int)r0);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)k, (int)r0, -1.0, rb->V, (int)n, C,
+                (int)r0, 1.0, B, (int)n);
+  }
+  /* then one by one within the block, with the novelty test */
+  for (size_t j = 0; !s && j < k; j++) s = rb_append(rb, sys, B + j * n, w, r0, n0[j], k0[j]);
+  if (!s) rb_project(rb, sys, r0);
+done:
+  free(B);
+  free(w);
+  free(n0);
+  free(C);
   /* packed r x r copies for whirl_modal_basis */
   size_t r = rb->r, cap = rb->cap;
   for (int a = 0; !s && a < 4; a++)
