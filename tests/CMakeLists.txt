@@ -13,6 +13,7 @@ endforeach()
 
 # Command-line tests: every tests/cli/*.sh runs against the built `whirl`.
 file(GLOB WHIRL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+list(FILTER WHIRL_CLI_TESTS EXCLUDE REGEX "/lib\\.sh$") # the scripts' shared preamble, sourced by each
 foreach(script ${WHIRL_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:whirl_cli> ${PROJECT_SOURCE_DIR})

@@ -4,20 +4,9 @@
 #
 # Expected numbers come from the closed forms in the comments (the physics is
 # tested in tests/unit/test_campbell.c); here the command line is tested.
-set -u
-WHIRL=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-n_pass=0
-check() { # check NAME CONDITION-EXIT-STATUS
-  if [ "$2" -eq 0 ]; then n_pass=$((n_pass + 1)); else echo "FAIL: $1"; n_fail=$((n_fail + 1)); fi
-}
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; out=$(cat "$tmp/out"); err=$(cat "$tmp/err"); }
+. "$(dirname "$0")/lib.sh" "$@"
 # py EXPR: evaluate a Python expression with the JSON on stdin bound to d
 py() { python3 -c "import json,sys; d=json.load(sys.stdin); print($1)"; }
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
 
 # Jeffcott rotor (models/jeffcott.yaml): 2 kg on 1 MN/m, sqrt(k/m) = 707.107
 # rad/s = 6752.37 rpm = 112.5395 Hz at every speed; 1X meets it there, 2X at half.

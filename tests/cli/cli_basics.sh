@@ -1,21 +1,7 @@
 #!/bin/bash
 # Command-line behaviour of `whirl`: exit codes, error format, JSON shape,
 # atomic outputs.  Usage: cli_basics.sh WHIRL_BINARY REPO_ROOT
-set -u
-WHIRL=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-n_pass=0
-check() { # check NAME CONDITION-EXIT-STATUS
-  if [ "$2" -eq 0 ]; then n_pass=$((n_pass + 1)); else echo "FAIL: $1"; n_fail=$((n_fail + 1)); fi
-}
-# run CMD...: sets rc, out, err
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; out=$(cat "$tmp/out"); err=$(cat "$tmp/err"); }
-# nth "freq_hz" value of a JSON document
-json_field() { grep -o "\"$1\":[[:space:]]*[-0-9.eE+]*" | sed -n "${2}p" | sed 's/.*:[[:space:]]*//'; }
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
+. "$(dirname "$0")/lib.sh" "$@"
 
 run "$WHIRL" --version
 check "--version exits 0" $rc

@@ -5,18 +5,8 @@
 # tables' reported error bound; square rings (not axisymmetric) stay
 # direct with a warning; bad values exit 2.
 # Usage: magnet_table.sh WHIRL_BINARY REPO_ROOT
-set -u
-WHIRL=$1
-ROOT=$2
+. "$(dirname "$0")/lib.sh" "$@"
 MODEL=$ROOT/models/seed001_magnetic_rotor.yaml
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-n_pass=0
-check() { # check NAME CONDITION-EXIT-STATUS
-  if [ "$2" -eq 0 ]; then n_pass=$((n_pass + 1)); else echo "FAIL: $1"; n_fail=$((n_fail + 1)); fi
-}
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; out=$(cat "$tmp/out"); err=$(cat "$tmp/err"); }
 
 run "$WHIRL" transient "$MODEL" --t-end 10ms --magnet-table bogus
 check "--magnet-table bogus exits 2" $([ $rc -eq 2 ]; echo $?)

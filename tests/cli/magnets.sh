@@ -8,14 +8,8 @@
 # agree to 1 % (the thesis prints 3-4 digits); the circular model is the more
 # faithful one and comes out 2-6 % lower, as the reference note reports.
 # Usage: magnets.sh WHIRL_BINARY REPO_ROOT
-set -u
-WHIRL=$1
-ROOT=$2
+. "$(dirname "$0")/lib.sh" "$@"
 MODEL="$ROOT/models/seed001_magnetic_rotor.yaml"
-n_pass=0
-n_fail=0
-check() { if [ "$2" -eq 0 ]; then n_pass=$((n_pass + 1)); else echo "FAIL: $1"; n_fail=$((n_fail + 1)); fi; }
-json_field() { grep -o "\"$1\":[[:space:]]*[-0-9.eE+]*" | sed -n "${2}p" | sed 's/.*:[[:space:]]*//'; }
 # rel A B TOL: |A - B| <= TOL |B|
 rel() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; if (b < 0) b = -b; exit !(d <= t * b) }'; }
 

@@ -6,17 +6,7 @@
 # suggestion, from `whirl check` and `whirl run` alike, before anything
 # runs), flag/value mix-ups, a value the command refuses.
 # Usage: run.sh WHIRL_BINARY REPO_ROOT
-set -u
-WHIRL=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-n_pass=0
-check() { # check NAME CONDITION-EXIT-STATUS
-  if [ "$2" -eq 0 ]; then n_pass=$((n_pass + 1)); else echo "FAIL: $1"; n_fail=$((n_fail + 1)); fi
-}
-run() { "$@" >"$tmp/.out" 2>"$tmp/.err"; rc=$?; out=$(cat "$tmp/.out"); err=$(cat "$tmp/.err"); }
+. "$(dirname "$0")/lib.sh" "$@"
 # The transient's stdout ends its solver line with the wall time; mask it.
 nowall() { sed -E 's/; [0-9.e+-]+ s$/; WALL s/'; }
 

@@ -17,14 +17,7 @@
 #     10 % on a1 (the next order of the expansion: a1 / (1 - eps0) = 0.44 here, measured
 #     +1.5 % and +4.2 %).
 # Usage: seed000_ir.sh WHIRL_BINARY REPO_ROOT
-set -u
-WHIRL=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-n_pass=0
-check() { if [ "$2" -eq 0 ]; then n_pass=$((n_pass + 1)); else echo "FAIL: $1"; n_fail=$((n_fail + 1)); fi; }
+. "$(dirname "$0")/lib.sh" "$@"
 M="$ROOT/models/seed000_internal_resonance.yaml"
 
 "$WHIRL" static "$M" --json > "$tmp/static.json" 2> "$tmp/err"

@@ -7,15 +7,7 @@
 # forced response against the linear closed form.  Expected values are computed
 # here from the formulas (python3, cmath), never taken from whirl's output.
 # Usage: seed000_mhd.sh WHIRL_BINARY REPO_ROOT
-set -u
-WHIRL=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-n_pass=0
-check() { if [ "$2" -eq 0 ]; then n_pass=$((n_pass + 1)); else echo "FAIL: $1"; n_fail=$((n_fail + 1)); fi; }
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; out=$(cat "$tmp/out"); err=$(cat "$tmp/err"); }
+. "$(dirname "$0")/lib.sh" "$@"
 
 # ---- 1. free response of the linear part (gamma = 1500, alpha = 70) from x(0) = 9.9e-6
 # r = x + i y obeys r'' + i alpha r' + gamma r = 0: r = A e^{i w1 t} + B e^{-i w2 t},

@@ -6,15 +6,7 @@
 # roots of lambda^2 + (kd + pi C) lambda + (kp -/+ i pi C / 2) = 0 (the film
 # at the centre: damping pi K / 2, cross stiffness pi K omega / 4, K = 2 C;
 # derivation in the model file), computed here.  Usage: seed000_model.sh WHIRL_BINARY REPO_ROOT
-set -u
-WHIRL=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-n_pass=0
-check() { if [ "$2" -eq 0 ]; then n_pass=$((n_pass + 1)); else echo "FAIL: $1"; n_fail=$((n_fail + 1)); fi; }
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; out=$(cat "$tmp/out"); err=$(cat "$tmp/err"); }
+. "$(dirname "$0")/lib.sh" "$@"
 M="$ROOT/tests/models/seed000_journal_pd.yaml"
 
 run "$WHIRL" static "$M" --json --quiet

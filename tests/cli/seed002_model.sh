@@ -19,15 +19,7 @@
 #  4. Film rupture: the printed variant throws the journal against the sleeve
 #     (outward wedge force): an event, not NaN; the corrected model at the
 #     largest A, stiff mounting, stays at ε ~ 1e-5 (exit 0, no event).
-set -u
-WHIRL=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-n_pass=0
-check() { if [ "$2" -eq 0 ]; then n_pass=$((n_pass + 1)); else echo "FAIL: $1"; n_fail=$((n_fail + 1)); fi; }
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; out=$(cat "$tmp/out"); err=$(cat "$tmp/err"); }
+. "$(dirname "$0")/lib.sh" "$@"
 M="$ROOT/models/seed002_journal_sleeves.yaml"
 P="$ROOT/models/seed002_printed.yaml"
 CASE="$ROOT/validation/seed002/case.py"

@@ -3,18 +3,7 @@
 # against the closed-form steady state, chaos map files, serial vs OpenMP vs
 # MPI (2 ranks on localhost) byte identity, resume after a stop, bad options.
 # Usage: sweep.sh WHIRL_BINARY REPO_ROOT
-set -u
-WHIRL=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-n_pass=0
-check() { # check NAME CONDITION-EXIT-STATUS
-  if [ "$2" -eq 0 ]; then n_pass=$((n_pass + 1)); else echo "FAIL: $1"; n_fail=$((n_fail + 1)); fi
-}
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; out=$(cat "$tmp/out"); err=$(cat "$tmp/err"); }
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
+. "$(dirname "$0")/lib.sh" "$@"
 same() { # same NAME DIR1 DIR2: every result file equal
   local ok=0
   for f in sweep.json sweep.csv "$4"; do cmp -s "$2/$f" "$3/$f" || ok=1; done

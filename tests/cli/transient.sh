@@ -3,19 +3,7 @@
 # files it writes (atomically, nothing left on failure), the closed-form
 # spin-down in the CSV, events and exit codes, bad options (exit 2).
 # Usage: transient.sh WHIRL_BINARY REPO_ROOT
-set -u
-WHIRL=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-n_pass=0
-check() { # check NAME CONDITION-EXIT-STATUS
-  if [ "$2" -eq 0 ]; then n_pass=$((n_pass + 1)); else echo "FAIL: $1"; n_fail=$((n_fail + 1)); fi
-}
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; out=$(cat "$tmp/out"); err=$(cat "$tmp/err"); }
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
-json_field() { grep -o "\"$1\":[[:space:]]*[-0-9.eE+]*" | sed -n "${2}p" | sed 's/.*:[[:space:]]*//'; }
+. "$(dirname "$0")/lib.sh" "$@"
 
 # A Jeffcott rotor with polar inertia: 2 kg, 1 MN/m, Jp 0.01 kg m^2, light
 # damping; without unbalance (whose reaction torque would make the spin-down

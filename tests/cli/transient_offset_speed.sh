@@ -12,18 +12,7 @@
 # coefficients (Childs 1993, §3; Friswell et al. 2010, ch. 5; see
 # tests/unit/test_transient_offset_speed.c).
 # Usage: transient_offset_speed.sh WHIRL_BINARY REPO_ROOT
-set -u
-WHIRL=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-n_pass=0
-check() { # check NAME CONDITION-EXIT-STATUS
-  if [ "$2" -eq 0 ]; then n_pass=$((n_pass + 1)); else echo "FAIL: $1"; n_fail=$((n_fail + 1)); fi
-}
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; out=$(cat "$tmp/out"); err=$(cat "$tmp/err"); }
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
+. "$(dirname "$0")/lib.sh" "$@"
 # closed-form start "x y" for spin speed $1 [rad/s] and an x push $2 [m]
 start() {
   awk -v w="$1" -v p="$2" 'BEGIN {

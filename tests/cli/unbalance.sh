@@ -2,22 +2,10 @@
 # `whirl unbalance`: JSON shape, amplitude convention labels, closed-form
 # Jeffcott values through the command line, bad input, atomic plot files.
 # Usage: unbalance.sh WHIRL_BINARY REPO_ROOT
-set -u
-WHIRL=$1
-ROOT=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-n_fail=0
-n_pass=0
-check() { # check NAME CONDITION-EXIT-STATUS
-  if [ "$2" -eq 0 ]; then n_pass=$((n_pass + 1)); else echo "FAIL: $1"; n_fail=$((n_fail + 1)); fi
-}
-run() { "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; out=$(cat "$tmp/out"); err=$(cat "$tmp/err"); }
+. "$(dirname "$0")/lib.sh" "$@"
 # first number of a JSON array field: "amp_x": [0.1, ...] (cJSON puts arrays on one line)
 json_first() { grep -o "\"$1\":[[:space:]]*\[[-0-9.eE+]*" | head -1 | sed 's/.*\[//'; }
-json_field() { grep -o "\"$1\":[[:space:]]*[-0-9.eE+]*" | sed -n "${2}p" | sed 's/.*:[[:space:]]*//'; }
 rel_near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d; exit !(d <= t) }'; }
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
 
 J="$ROOT/tests/models/jeffcott_damped.yaml"
 T="$ROOT/models/two_disk_rotor.yaml"
