@@ -122,15 +122,16 @@ static whirl_status op_apply(op_ctx *c, const double *in, double *out) {
   return WHIRL_OK;
 }
 
-/* r (2n) pseudo-random in (-1, 1), fixed seed so that runs repeat; the
- * start vector of ARPACK is OP_d² r. */
-static void start_vector(const op_ctx *c, double *r) {
+void whirl_modal_arpack_random(double *r, size_t n) {
   uint64_t seed = 0x9E3779B97F4A7C15u;
-  for (size_t i = 0; i < 2 * c->p->n; i++) {
+  for (size_t i = 0; i < n; i++) {
     seed = seed * 6364136223846793005u + 1442695040888963407u;
     r[i] = (double)(seed >> 11) / 4503599627370496.0 - 1.0;
   }
 }
+
+/* r (2n) pseudo-random; the start vector of ARPACK is OP_d² r. */
+static void start_vector(const op_ctx *c, double *r) { whirl_modal_arpack_random(r, 2 * c->p->n); }
 
 /* One ARPACK run for nev eigenvalues of OP_d.  Appends accepted pairs (λ
  * with Im λ >= 0, displacement part) to `out` and returns through *radius

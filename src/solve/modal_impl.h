@@ -224,9 +224,18 @@ void whirl_modal_deflation_free(whirl_modal_deflation *d);
  * every back end that calls ARPACK holds this lock for the whole run. */
 void whirl_modal_arpack_lock(void);
 void whirl_modal_arpack_unlock(void);
+/* r[0..n) pseudo-random in (-1, 1) from a fixed seed, so that runs repeat:
+ * the raw start vector of both ARPACK back ends (modal_arpack.c). */
+void whirl_modal_arpack_random(double *r, size_t n);
 
 /* ---- rigid-body null space (modal_rigid.c) ----------------------------- */
 
+/* Canonical rigid motion k (0..2 translations x, y, z; 3, 4 tilts θx, θy in
+ * radians; 5 rotation θz) at a DOF of type d (WHIRL_DOF_X..) on the axis at
+ * distance dz [m] from the pivot: dx/dz = θy, dy/dz = -θx (fe_impl.h).  Used
+ * by the rigid-mode detection and by the static solve's free-direction check
+ * (src/solve/static.c). */
+double whirl_rigid_motion_value(int k, int d, double dz);
 /* Fill p->rigid / p->n_rigid from the connected components of K̃. */
 whirl_status whirl_modal_rigid_find(whirl_modal_problem *p);
 

@@ -61,9 +61,7 @@ static double candidate_value(int k, int d, double dz) {
   return d == WHIRL_DOF_Y ? dz : 0.0;
 }
 
-/* Canonical rigid motion k (0..2 translations x, y, z; 3, 4 tilts θx, θy in
- * radians; 5 rotation θz), see fe_impl.h: dx/dz = θy, dy/dz = -θx. */
-static double rigid_value(int k, int d, double dz) {
+double whirl_rigid_motion_value(int k, int d, double dz) {
   switch (k) {
   case 0: return d == WHIRL_DOF_X;
   case 1: return d == WHIRL_DOF_Y;
@@ -128,7 +126,7 @@ static whirl_status component_null(const whirl_modal_problem *p, const size_t *d
       size_t full = sys->full_of_live[dof[a]];
       double dz = sys->node_z[full / WHIRL_DOF_PER_NODE] - zref;
       C[(size_t)mo * m + a] =
-          rigid_value(mo, (int)(full % WHIRL_DOF_PER_NODE), dz) / p->dof_scale[dof[a]];
+          whirl_rigid_motion_value(mo, (int)(full % WHIRL_DOF_PER_NODE), dz) / p->dof_scale[dof[a]];
     }
   if (kc == 0) {
     s = WHIRL_OK;

@@ -64,7 +64,6 @@
 #include <cholmod.h>
 #include <lapacke.h>
 #include <math.h>
-#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -279,11 +278,7 @@ static whirl_status sym_run(sym_ctx *c, double sigma2, a_int nev, a_int ncv, whi
 
   /* Start vector OP r (r pseudo-random, fixed seed): in range(OP_d), so
    * free of null(M̃) and rigid components. */
-  uint64_t seed = 0x9E3779B97F4A7C15u;
-  for (a_int i = 0; i < n; i++) {
-    seed = seed * 6364136223846793005u + 1442695040888963407u;
-    workd[i] = (double)(seed >> 11) / 4503599627370496.0 - 1.0;
-  }
+  whirl_modal_arpack_random(workd, (size_t)n);
   whirl_csc_gemv(&p->M, 1.0, workd, 0.0, mx);
   if ((s = sym_solve(c, mx, resid))) goto lib;
 

@@ -19,6 +19,7 @@
 #include <string.h>
 #include <umfpack.h>
 
+#include "solve/modal_impl.h"
 #include "whirl/static.h"
 
 _Static_assert(sizeof(SuiteSparse_long) == sizeof(whirl_index),
@@ -103,20 +104,6 @@ done:
   return s;
 }
 
-/* Rigid motion k (0..2 translations x, y, z; 3..5 rotations about x, y, z)
- * at a DOF of type d on the axis at distance dz [m] from the pivot:
- * dx/dz = θy, dy/dz = -θx (fe_impl.h). */
-static double rigid_value(int k, int d, double dz) {
-  switch (k) {
-  case 0: return d == WHIRL_DOF_X;
-  case 1: return d == WHIRL_DOF_Y;
-  case 2: return d == WHIRL_DOF_Z;
-  case 3: return d == WHIRL_DOF_TX ? 1.0 : d == WHIRL_DOF_Y ? -dz : 0.0;
-  case 4: return d == WHIRL_DOF_TY ? 1.0 : d == WHIRL_DOF_X ? dz : 0.0;
-  default: return d == WHIRL_DOF_TZ;
-  }
-}
-
 /* Orthonormal basis (modified Gram-Schmidt, two passes) of the rigid
  * motions of each component, in Q (m x NRIGID, column-major, ld m); nq[c]
  * columns are used for component c. */
@@ -141,7 +128,7 @@ static void rigid_basis(const whirl_system *sys, const loaded_set *ls, double *Q
       for (size_t p = a; p < b; p++) {
         size_t full = sys->full_of_live[ls->sel[p]];
         double z = sys->node_z[full / WHIRL_DOF_PER_NODE];
-        v[p] = rigid_value(k, (int)(full % WHIRL_DOF_PER_NODE), z - zref);
+        v[p] = whirl_rigid_motion_value(k, (int)(full % WHIRL_DOF_PER_NODE), z - zref);
         norm0 += v[p] * v[p];
       }
       if (norm0 == 0.0) continue;
