@@ -74,7 +74,10 @@ done:
 const cli_command cli_cmd_static = {
     "static", "MODEL [--json] [--out DIR]", "static deflection under gravity and static loads",
     "Solves K q = f for the model's gravity (consistent with the mass matrix) and\n"
-    "static loads. Directions that are unsupported but unloaded (a rotor free\n"
-    "axially under lateral gravity) stay at zero; a loaded unsupported direction\n"
-    "is an error that names it.",
+    "static loads; with nonlinear elements (magnet stacks, journal bearings,\n"
+    "magnetic controls) the equilibrium K q = f + f_nl(q) by Newton's method, at\n"
+    "the model's operating speed (operating.speed, else at rest: an oil film\n"
+    "carries load only when the journal spins). Directions that are unsupported\n"
+    "but unloaded (a rotor free axially under lateral gravity) stay at zero; a\n"
+    "loaded unsupported direction is an error that names it.",
     static_options, run_static};
