@@ -16,6 +16,9 @@
  * rank's own journal is truncated to its last complete line). */
 #include <dirent.h>
 #include <errno.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -798,6 +801,15 @@ static int sweep_main(const cli_command *cmd, const cli_args *args, const mpi_in
   progress_ctx pc = {mpi->rank == 0 && cli_show_progress(cmd, args), -1};
   o.progress = progress;
   o.progress_ctx = &pc;
+#ifdef __GLIBC__
+  /* Every point allocates and frees its two trajectories (seed 000: ~0.2 MB each at 64
+   * samples a period), above glibc's mmap threshold: fresh pages per point (page faults),
+   * then munmap / heap trimming with TLB shootdowns across the threads.  Keeping them in
+   * the heap saves ~20 % of the CPU time of seed 000's chaos map (bench/bench_sweep
+   * --seed000); the numbers are unchanged.  A process-wide setting, so in the CLI only. */
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
   whirl_status s = whirl_sweep_run(model, &o, sw, &err);
   if (pc.on && pc.last >= 0 && pc.last < 100) fputc('\n', stderr);
   fclose(jn.fp);
