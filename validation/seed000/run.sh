@@ -3,7 +3,9 @@
 # readings of eq. 28 in the (eta, Q) plane at the Fig. 4a parameters and the (w, Q) plane at
 # the Fig. 5 parameters), the map figures and the chaotic/periodic pair.
 #   validation/seed000/run.sh [--full] [BUILD_DIR]    (default BUILD_DIR build-s000)
-# Default: 31 x 31 maps (~2 min on one core); --full: the chapter's 121 x 121 (~30 min).
+# Default: 31 x 31 maps (~2 min on one core); --full: the chapter's 121 x 121 (712 CPU-s, 28 min
+# wall on a 2-core machine at load ~7; its CSVs are stored gzipped). Then run_ir.sh (the 1:2
+# internal resonance, ~1 min).
 set -eu
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 N=31
@@ -34,6 +36,7 @@ for r in direct squeeze; do
     --param2 "harmonic_loads[0].fy=0.0015:0.0022:$N" $COMMON --out "$TMP/wQ_$r"
   cp "$TMP/etaQ_$r/sweep.csv" "$OUT/etaQ_${r}_${N}x${N}.csv"
   cp "$TMP/wQ_$r/sweep.csv" "$OUT/wQ_${r}_${N}x${N}.csv"
+  [ $N -gt 31 ] && gzip -9nf "$OUT/etaQ_${r}_${N}x${N}.csv" "$OUT/wQ_${r}_${N}x${N}.csv"
   "$TMP/figs" map "$TMP/etaQ_$r/sweep.csv" "eta (elastic weight)" "$OUT/map_etaQ_$r.png" "(eta, Q), Fig. 4a, $r reading"
   "$TMP/figs" map "$TMP/wQ_$r/sweep.csv" "w [spin]" "$OUT/map_wQ_$r.png" "(w, Q), Fig. 5, $r reading"
 done
@@ -42,3 +45,4 @@ mv "$OUT/map_etaQ_squeeze.png" "$OUT/map_etaQ_sq.png"; mv "$OUT/map_wQ_squeeze.p
 "$TMP/figs" pair "$ROOT/models/seed000_mhd_rotor_squeeze.yaml" 1.2 0.0017 "$OUT/pair_periodic_sq.png" "squeeze reading"
 "$TMP/figs" pair "$ROOT/models/seed000_mhd_rotor.yaml" 0.87 0.00177 "$OUT/pair_chaotic_direct.png" "direct reading"
 echo "validation/seed000: figures and maps (${N} x ${N}) in $OUT"
+bash "$ROOT/validation/seed000/run_ir.sh" "$B"
