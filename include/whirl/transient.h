@@ -258,15 +258,20 @@ typedef struct whirl_offset {
   double value; /* [m, rad] */
 } whirl_offset;
 
-/* Initial offsets as the rotor would take them when pushed: for each term,
- * the static deflection under a point load at (node, dof) of the tangent
- * system at the static operating point at spin speed `speed` [rad/s]
- * (whirl_static_solve_nonlinear_at, then whirl_system_linearize there, with
- * speed-dependent bearings at that speed), scaled so that (node, dof) moves
- * by value; the terms' shapes add into q_offset (n_full, accumulated).  Pass
+/* Initial offsets as the rotor would take them when pushed: the static
+ * deflection of the tangent system at the static operating point at spin
+ * speed `speed` [rad/s] (whirl_static_solve_nonlinear_at, then
+ * whirl_system_linearize there, with speed-dependent bearings at that
+ * speed) under point loads at the terms' (node, dof), their sizes chosen so
+ * that every listed (node, dof) moves by exactly its value (one small dense
+ * solve over the terms' unit-load shapes; with one term, the shape scaled);
+ * the result is added into q_offset (n_full, accumulated).  Listed DOFs are
+ * prescribed, the others follow statically: an x push alone also moves y
+ * through a film's cross-coupled stiffness, while pushing x and y together
+ * gives exactly (x, y).  WHIRL_ESINGULAR when the terms are not independent
+ * (the same DOF twice).  Pass
  * the transient's speed0: a rotor on oil films has no operating point and no
- * film stiffness at rest, and at speed the film's cross-coupled stiffness
- * turns the push (an x push also moves y).  A flexible rotor displaced this
+ * film stiffness at rest.  A flexible rotor displaced this
  * way starts without the shaft's high modes that displacing one node alone
  * would excite (they would force IDA to resolve them).  WHIRL_ESINGULAR
  * when the rotor is free in that direction (no support: use a rigid

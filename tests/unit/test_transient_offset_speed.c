@@ -121,6 +121,30 @@ static void test_offset_at_speed(void **state) {
   printf("y push: x/y %.12f (closed form %.12f, dev %.1e)\n", ry, ry_ref, rel(ry, ry_ref));
   assert_true(rel(ry, ry_ref) <= 1e-8);
 
+  /* x and y pushed together: both listed DOFs take exactly their values.
+   * Linear superposition of the two unit-load shapes solves
+   * [1 ry; rx 1] (ax, ay) = (X, Y) in closed form with rx, ry above. */
+  {
+    double *offxy = calloc(sys->n_full, sizeof *offxy);
+    whirl_offset pxy[2] = {{(size_t)n2, WHIRL_DOF_X, 5e-6}, {(size_t)n2, WHIRL_DOF_Y, -3e-6}};
+    assert_int_equal(whirl_transient_static_offset_at(sys, OMEGA, pxy, 2, offxy, &err), WHIRL_OK);
+    printf("x and y push: x %.9e m, y %.9e m (prescribed 5e-6, -3e-6)\n", offxy[6 * n2 + WHIRL_DOF_X],
+           offxy[6 * n2 + WHIRL_DOF_Y]);
+    assert_true(fabs(offxy[6 * n2 + WHIRL_DOF_X] - 5e-6) <= 1e-12 * 5e-6);
+    assert_true(fabs(offxy[6 * n2 + WHIRL_DOF_Y] + 3e-6) <= 1e-12 * 5e-6);
+    /* the shape is the combination of the single pushes' shapes */
+    double det = 1.0 - rx_ref * ry_ref, ax = (5e-6 - ry_ref * -3e-6) / det, ay = (-3e-6 - rx_ref * 5e-6) / det;
+    double tx_xy = offxy[6 * n2 + WHIRL_DOF_TX];
+    double tx_ref = ax / 5e-6 * off[6 * n2 + WHIRL_DOF_TX] + ay / 5e-6 * offy[6 * n2 + WHIRL_DOF_TX];
+    assert_true(fabs(tx_xy - tx_ref) <= 1e-9 * 5e-6 / A + 1e-12 * fabs(tx_ref));
+    /* the same DOF twice is not a push */
+    whirl_offset twice[2] = {{(size_t)n2, WHIRL_DOF_X, 5e-6}, {(size_t)n2, WHIRL_DOF_X, 1e-6}};
+    memset(offxy, 0, sys->n_full * sizeof *offxy);
+    assert_int_equal(whirl_transient_static_offset_at(sys, OMEGA, twice, 2, offxy, &err), WHIRL_ESINGULAR);
+    printf("same DOF twice: %s\n", err.message);
+    free(offxy);
+  }
+
   /* tilt push about y: θx/θy = a_vu/a_vv, journals at ±A θ */
   double *offt = calloc(sys->n_full, sizeof *offt);
   whirl_offset pt = {(size_t)n2, WHIRL_DOF_TY, 2e-5};
