@@ -90,8 +90,13 @@ static const whirl_csc *rb_mat(const whirl_system *sys, int a) {
  * (the shaft has almost no mass) but carries stiffness forces comparable to
  * the bearings', so dropping it leaves a Ritz residual ‖K δ‖ far above the
  * eigenvalue accuracy (measured 2e-3 relative on the meshed veering rotor).
- * The vector is dropped only when both its M-norm and its K-image shrink
- * below CAMPBELL_RB_DROP of their size before the orthogonalisation.  It is
+ * The vector is dropped when both its M-norm and its K-image shrink below
+ * CAMPBELL_RB_DROP of their size before the orthogonalisation.  The K test
+ * cannot tell such a direction from Gram-Schmidt rounding noise amplified
+ * by K (a floor on the M-novelty at 1e-12 dropped the needed directions of
+ * the meshed veering rotor: 46 instead of 2 full solves), so after many
+ * enrichments the basis may carry noise vectors; it never exceeds n
+ * columns, and the certificate judges every result regardless.  It is
  * orthogonalised in M (classical Gram-Schmidt, repeated while a pass removes
  * more than half of what is left, at most 4 passes: "twice is enough" needs
  * the repetition under heavy cancellation), so Vᵀ M V = I up to the loss of
@@ -101,6 +106,7 @@ static whirl_status rb_append(campbell_rb *rb, const whirl_system *sys, double *
                               double n0, double k0) {
   size_t n = rb->n, r = rb->r;
   if (!(n0 > 0.0) || !isfinite(n0)) return WHIRL_OK; /* no mass: not a direction of the pencil */
+  if (r >= n) return WHIRL_OK;                        /* the basis spans the space */
   double c[1024], *cv = r + 1 <= 1024 ? c : malloc((r + 1) * sizeof *cv);
   if (!cv) return WHIRL_ENOMEM;
   whirl_csc_gemv(&sys->M, 1.0, v, 0.0, w);
