@@ -1162,6 +1162,10 @@ whirl_status whirl_transient_solve(const whirl_system *sys0, const whirl_transie
   atol = N_VNew_Serial(N, sun);
   id = N_VNew_Serial(N, sun);
   if (!y || !yp || !atol || !id) goto ida_fail;
+  /* fused vector kernels: IDA's predictor, interpolation and error test
+   * then make one pass over the state per combination (IDA's own vector
+   * operations were most of a seed-001 spin-down's time); IDA clones y */
+  if (N_VEnableFusedOps_Serial(y, SUNTRUE) || N_VEnableFusedOps_Serial(yp, SUNTRUE)) goto ida_fail;
   double *y0 = NV_DATA_S(y), *yp0 = NV_DATA_S(yp), *at = NV_DATA_S(atol), *idv = NV_DATA_S(id);
   memset(yp0, 0, c.n_eq * sizeof *yp0);
   for (size_t i = 0; i < c.n; i++) {
