@@ -2,6 +2,7 @@
 #ifndef WHIRL_CLI_IMPL_H
 #define WHIRL_CLI_IMPL_H
 
+#include <math.h>
 #include <stdio.h>
 
 #include "whirl/error.h"
@@ -72,6 +73,10 @@ int cli_make_parent(const char *path);
 /* Report a failed output step: err as it is, or "out of memory" when status
  * `s` came without a message (a failed malloc).  Returns WHIRL_EXIT_FAIL. */
 int cli_fail(whirl_status s, whirl_error *err);
+
+/* v, or 0 when |v| is below half the printed resolution: tables print
+ * round-off (an undamped model's log decrement ~1e-14) as 0, not -0 */
+static inline double cli_tidy(double v, double resolution) { return fabs(v) < 0.5 * resolution ? 0.0 : v; }
 /* "dir/name.svg" + "_polar" -> "dir/name_polar.svg"; "dir" + "a.csv" ->
  * "dir/a.csv" (both malloc'd, NULL when out of memory). */
 char *cli_with_suffix(const char *path, const char *suffix);

@@ -119,8 +119,10 @@ static void print_table(const char *path, const whirl_campbell *c, const unsigne
       w = p->whirl;
       if (p->logdec < dmin) dmin = p->logdec;
     }
-    printf("%5ld %10s %14.6g %14.6g %10.4g %10s\n", idx[b], whirl_mode_type_name(whirl_campbell_branch_type(c, b)),
-           f0, f1, dmin, whirl_whirl_name(w));
+    /* four decimals as in whirl modal's table: an undamped model's round-off
+     * (|δ| ~ 1e-14) prints as 0.0000, never as -6e-15 */
+    printf("%5ld %10s %14.6g %14.6g %10.4f %10s\n", idx[b], whirl_mode_type_name(whirl_campbell_branch_type(c, b)),
+           f0, f1, cli_tidy(dmin, 1e-4), whirl_whirl_name(w));
   }
   if (ncr == 0) printf("no critical speeds in the range\n");
   else printf("critical speeds (intersections with the excitation lines):\n");

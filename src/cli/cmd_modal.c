@@ -19,7 +19,6 @@ static const cli_option modal_options[] = {
     {NULL, 0, NULL}};
 
 /* Values that round to zero at the printed precision print as 0, not -0. */
-static double tidy(double v, double resolution) { return fabs(v) < 0.5 * resolution ? 0.0 : v; }
 
 static void print_table(const char *path, const whirl_modes *modes) {
   printf("whirl modal: %s at %.6g rad/s (%.6g rpm), %zu live DOF, %s eigensolver\n", path, modes->speed,
@@ -30,9 +29,9 @@ static void print_table(const char *path, const whirl_modes *modes) {
   for (size_t k = 0; k < modes->n_modes; k++) {
     const whirl_mode *m = &modes->mode[k];
     char logdec[32];
-    if (isfinite(m->logdec)) snprintf(logdec, sizeof logdec, "%10.4f", tidy(m->logdec, 1e-4));
+    if (isfinite(m->logdec)) snprintf(logdec, sizeof logdec, "%10.4f", cli_tidy(m->logdec, 1e-4));
     else snprintf(logdec, sizeof logdec, "%10s", "overdamped");
-    printf("%5zu %14.6g %14.6g %10.5f %s %9s %10s\n", k + 1, m->freq_hz, m->freq_hz * 60.0, tidy(m->zeta, 1e-5), logdec,
+    printf("%5zu %14.6g %14.6g %10.5f %s %9s %10s\n", k + 1, m->freq_hz, m->freq_hz * 60.0, cli_tidy(m->zeta, 1e-5), logdec,
            whirl_whirl_name(m->whirl), whirl_mode_type_name(m->type));
   }
 }

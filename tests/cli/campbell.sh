@@ -111,5 +111,12 @@ run "$WHIRL" campbell "$J" --speeds 0:12000rpm:25 --modes 2 --json --quiet --sol
 run "$WHIRL" campbell "$J" --speeds 0:12000rpm:25 --solver fast
 [ $rc -eq 2 ] ; check "--solver fast is a usage error (exit 2, got $rc)" $?
 
+# The text table of an undamped model (seed 001: no damping in the Campbell
+# model) prints its round-off log decrements (|delta| ~ 1e-14) as 0.0000, as
+# whirl modal does, not as -6e-15
+run "$WHIRL" campbell "$ROOT/models/seed001_magnetic_rotor.yaml" --speeds 0:3000rpm:11 --modes 4 --quiet
+bad=$(echo "$out" | awk '$2 == "lateral" || $2 == "axial" { if ($5 !~ /^[0-9]+\.[0-9][0-9][0-9][0-9]$/) print $5 }')
+[ $rc -eq 0 ] && [ -z "$bad" ] && echo "$out" | grep -q "min logdec" ; check "undamped min logdec printed as 0.0000 (got '$bad')" $?
+
 echo "$n_pass passed, $n_fail failed"
 [ $n_fail -eq 0 ]
