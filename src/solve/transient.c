@@ -16,6 +16,7 @@
 #include <time.h>
 
 #include <ida/ida.h>
+#include <lapacke.h>
 #include <nvector/nvector_serial.h>
 
 #include "fe/fe_impl.h"
@@ -878,7 +879,8 @@ whirl_status whirl_transient_static_offset_at(const whirl_system *sys, double sp
   }
   /* unit-load shapes, one per term; then the sizes that put every listed DOF
    * exactly at its value (A alpha = value, A[i][k] = shape k at DOF i) */
-  double *shapes = n_terms ? calloc(n_terms * sys->n_full + n_terms * n_terms + n_terms, sizeof *shapes) : NULL;
+  /* shapes, A, alpha, column maxima, then LAPACK's pivots (lapack_int fits in a double) */
+  double *shapes = n_terms ? calloc(n_terms * sys->n_full + n_terms * n_terms + 3 * n_terms, sizeof *shapes) : NULL;
   if (n_terms && !shapes) {
     s = whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "transient: out of memory");
     goto done;
@@ -912,39 +914,22 @@ whirl_status whirl_transient_static_offset_at(const whirl_system *sys, double sp
       alpha[i] = terms[i].value;
       for (size_t k = 0; k < n_terms; k++) A[i + n_terms * k] = shapes[k * sys->n_full + 6 * terms[i].node + (size_t)terms[i].dof];
     }
-    /* Gaussian elimination with partial pivoting (n_terms is a handful) */
-    for (size_t c = 0; c < n_terms && !s; c++) {
-      size_t piv = c;
-      double big = 0.0, scale = 0.0;
-      for (size_t r = c; r < n_terms; r++)
-        if (fabs(A[r + n_terms * c]) > big) big = fabs(A[r + n_terms * c]), piv = r;
-      for (size_t r = 0; r < n_terms; r++) scale = fmax(scale, fabs(A[r + n_terms * c]));
-      if (!(big > 1e-12 * scale) || !isfinite(big)) {
+    /* LU with partial pivoting (LAPACK); a pivot below 1e-12 of its column's
+     * largest entry means two terms prescribe the same motion */
+    double *colmax = alpha + n_terms;
+    for (size_t c = 0; c < n_terms; c++) {
+      colmax[c] = 0.0;
+      for (size_t r = 0; r < n_terms; r++) colmax[c] = fmax(colmax[c], fabs(A[r + n_terms * c]));
+    }
+    lapack_int *ipiv = (lapack_int *)(colmax + n_terms), nt = (lapack_int)n_terms;
+    lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, nt, nt, A, nt, ipiv);
+    for (size_t c = 0; c < n_terms && !s; c++)
+      if (info < 0 || !(fabs(A[c + n_terms * c]) > 1e-12 * colmax[c]) || !isfinite(A[c + n_terms * c]))
         s = whirl_error_set(err, WHIRL_ESINGULAR, NULL, 0, 0,
                             "offset: the terms are not independent (offset %zu repeats a DOF or is fixed by the "
                             "others)", c + 1);
-        break;
-      }
-      if (piv != c) {
-        for (size_t k = 0; k < n_terms; k++) {
-          double tmp = A[c + n_terms * k];
-          A[c + n_terms * k] = A[piv + n_terms * k];
-          A[piv + n_terms * k] = tmp;
-        }
-        double tmp = alpha[c];
-        alpha[c] = alpha[piv];
-        alpha[piv] = tmp;
-      }
-      for (size_t r = c + 1; r < n_terms; r++) {
-        double m = A[r + n_terms * c] / A[c + n_terms * c];
-        for (size_t k = c; k < n_terms; k++) A[r + n_terms * k] -= m * A[c + n_terms * k];
-        alpha[r] -= m * alpha[c];
-      }
-    }
-    for (size_t c = n_terms; c-- > 0 && !s;) {
-      for (size_t k = c + 1; k < n_terms; k++) alpha[c] -= A[c + n_terms * k] * alpha[k];
-      alpha[c] /= A[c + n_terms * c];
-    }
+    if (!s && LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', nt, 1, A, nt, ipiv, alpha, nt))
+      s = whirl_error_set(err, WHIRL_EINTERNAL, NULL, 0, 0, "offset: LAPACK dgetrs failed");
     for (size_t k = 0; k < n_terms && !s; k++)
       for (size_t i = 0; i < sys->n_full; i++) q_offset[i] += alpha[k] * shapes[k * sys->n_full + i];
   }
