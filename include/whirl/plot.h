@@ -212,6 +212,10 @@ whirl_status whirl_plot_legend(whirl_plot *p, int panel, whirl_plot_anchor corne
  * temporary and renamed, so a failure leaves no file.  Unknown extension:
  * WHIRL_EINVAL; unwritable path: WHIRL_EIO. */
 whirl_status whirl_plot_save(const whirl_plot *p, const char *path, whirl_error *err);
+/* The end of a figure writer: p == NULL is out of memory; a failed build
+ * (built != WHIRL_OK) is reported for path; otherwise p is saved to path.
+ * p is freed in every case.  Returns the first failure. */
+whirl_status whirl_plot_save_free(whirl_plot *p, whirl_status built, const char *path, whirl_error *err);
 /* The SVG document whirl_plot_save would write, into memory: *svg is a
  * malloc'd NUL-terminated string of *len bytes (len may be NULL).  For
  * embedding figures in other documents (the HTML report). */

@@ -1676,6 +1676,15 @@ whirl_status whirl_plot_save_png(const whirl_plot *p, const char *path, double s
   return whirl_atomic_commit(&f, err);
 }
 
+whirl_status whirl_plot_save_free(whirl_plot *p, whirl_status built, const char *path, whirl_error *err) {
+  if (!p) return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "out of memory creating a plot");
+  whirl_status s = built;
+  if (!s) s = whirl_plot_save(p, path, err);
+  else whirl_error_set(err, s, NULL, 0, 0, "could not build the plot for %s (%s)", path, whirl_status_string(s));
+  whirl_plot_free(p);
+  return s;
+}
+
 whirl_status whirl_plot_save(const whirl_plot *p, const char *path, whirl_error *err) {
   if (!p || !path || !*path)
     return whirl_error_set(err, WHIRL_EINVAL, path, 0, 0, "no figure or no path");

@@ -27,13 +27,6 @@ static len_unit pick_unit(double max_m) {
   return (len_unit){1.0, "m"};
 }
 
-static whirl_status finish(whirl_plot *p, whirl_status s, const char *path, whirl_error *err) {
-  if (!p) return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "out of memory creating a plot");
-  if (!s) s = whirl_plot_save(p, path, err);
-  else whirl_error_set(err, s, NULL, 0, 0, "could not build the plot for %s (%s)", path, whirl_status_string(s));
-  whirl_plot_free(p);
-  return s;
-}
 
 static double coord_of(const double *sec4, whirl_sweep_coord c) {
   return c == WHIRL_SWEEP_COORD_X ? sec4[0] : c == WHIRL_SWEEP_COORD_Y ? sec4[1] : hypot(sec4[0], sec4[1]);
@@ -89,7 +82,7 @@ whirl_status whirl_sweep_plot_bifurcation(const whirl_sweep *sw, const char *pat
   }
   free(x);
   free(y);
-  return finish(p, s, path, err);
+  return whirl_plot_save_free(p, s, path, err);
 }
 
 /* categories of the chaos map */
@@ -141,7 +134,7 @@ whirl_status whirl_sweep_plot_chaos(const whirl_sweep *sw, const char *path, whi
     if (!s) s = whirl_plot_legend(p, 0, WHIRL_PLOT_OUTSIDE);
   }
   free(z);
-  return finish(p, s, path, err);
+  return whirl_plot_save_free(p, s, path, err);
 }
 
 /* Marching squares over the cell centres: segments of the level-c line of
@@ -220,7 +213,7 @@ whirl_status whirl_sweep_plot_amplitude(const whirl_sweep *sw, const char *path,
   free(gy);
   free(xs);
   free(ys);
-  return finish(p, s, path, err);
+  return whirl_plot_save_free(p, s, path, err);
 }
 
 whirl_status whirl_poincare_plot(const double *sec, size_t n, whirl_sweep_coord coord, const char *title,
@@ -249,5 +242,5 @@ whirl_status whirl_poincare_plot(const double *sec, size_t n, whirl_sweep_coord 
   }
   free(x);
   free(y);
-  return finish(p, s, path, err);
+  return whirl_plot_save_free(p, s, path, err);
 }

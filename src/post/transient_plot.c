@@ -31,13 +31,6 @@ static len_unit pick_unit(double max_m) {
   return u;
 }
 
-static whirl_status finish(whirl_plot *p, whirl_status s, const char *path, whirl_error *err) {
-  if (!p) return whirl_error_set(err, WHIRL_ENOMEM, NULL, 0, 0, "out of memory creating a plot");
-  if (!s) s = whirl_plot_save(p, path, err);
-  else whirl_error_set(err, s, NULL, 0, 0, "could not build the plot for %s (%s)", path, whirl_status_string(s));
-  whirl_plot_free(p);
-  return s;
-}
 
 static void probe_title(const whirl_trajectory *tr, size_t p, char *buf, size_t n) {
   if (tr->probe_label[p] == WHIRL_NODE_GENERATED) snprintf(buf, n, "mesh node at z = %.4g m", tr->probe_z[p]);
@@ -96,7 +89,7 @@ whirl_status whirl_trajectory_plot_orbit(const whirl_trajectory *tr, const char 
 out:
   free(x);
   free(y);
-  return finish(p, s, path, err);
+  return whirl_plot_save_free(p, s, path, err);
 }
 
 whirl_status whirl_trajectory_plot_speed(const whirl_trajectory *tr, const char *path, whirl_error *err) {
@@ -126,7 +119,7 @@ whirl_status whirl_trajectory_plot_speed(const whirl_trajectory *tr, const char 
 out:
   free(t);
   free(w);
-  return finish(p, s, path, err);
+  return whirl_plot_save_free(p, s, path, err);
 }
 
 whirl_status whirl_trajectory_plot_envelope(const whirl_trajectory *tr, const char *path, whirl_error *err) {
@@ -175,7 +168,7 @@ out:
   free(env);
   free(tm);
   free(wm);
-  return finish(p, s, path, err);
+  return whirl_plot_save_free(p, s, path, err);
 }
 
 whirl_status whirl_spectrogram_plot(const whirl_spectrogram *sg, int by_speed, double f_max, double scale,
@@ -267,5 +260,5 @@ out:
   free(xs);
   free(line_x);
   free(line_y);
-  return finish(p, s, path, err);
+  return whirl_plot_save_free(p, s, path, err);
 }
